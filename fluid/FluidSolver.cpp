@@ -64,17 +64,7 @@ FluidSolver::FluidSolver(const FluidOptions& options, double dt)
   dirichlet_.assign(static_cast<std::size_t>(mesh_.n_nodes()), 0);
   for (int n = 0; n < mesh_.n_nodes(); ++n) dirichlet_[n] = walls_.is_dirichlet(mesh_, n) ? 1 : 0;
   walls_.fill(mesh_, wall_x_, wall_y_);
-  // Compatibility of the wall data with B u = 0: zero net flux, int div u_Gamma = 0.
-  const Eigen::VectorXd div = ops_->divergence_x() * wall_x_ + ops_->divergence_y() * wall_y_;
-  const double wall_speed = std::max(wall_x_.cwiseAbs().maxCoeff(), wall_y_.cwiseAbs().maxCoeff());
-  const double scale = 2.0 * (options_.lx + options_.ly) * wall_speed;  // cm^2/s
-  if (std::abs(div.sum()) > 1e-10 * scale) {
-    char flux[32];
-    std::snprintf(flux, sizeof flux, "%.6g", -div.sum());
-    throw std::invalid_argument(
-        std::string("fluid.walls: the wall velocities have a net flux of ") + flux +
-        " cm^2/s into the domain; incompressible flow needs zero");
-  }
+  check_wall_flux();
   const double eta = rheology_->implicit_viscosity();
   const double c_mass = options_.density / dt_;
   stokes_ = std::make_unique<StokesSolver>(
@@ -92,6 +82,32 @@ FluidSolver::FluidSolver(const FluidOptions& options, double dt)
 }
 
 FluidSolver::~FluidSolver() = default;
+
+void FluidSolver::check_wall_flux() const {
+  // Compatibility of the wall data with B u = 0: zero net flux, int div u_Gamma = 0.
+  const Eigen::VectorXd div = ops_->divergence_x() * wall_x_ + ops_->divergence_y() * wall_y_;
+  const double wall_speed = std::max(wall_x_.cwiseAbs().maxCoeff(), wall_y_.cwiseAbs().maxCoeff());
+  const double scale = 2.0 * (options_.lx + options_.ly) * wall_speed;  // cm^2/s
+  if (std::abs(div.sum()) > 1e-10 * scale) {
+    char flux[32];
+    std::snprintf(flux, sizeof flux, "%.6g", -div.sum());
+    throw std::invalid_argument(
+        std::string("fluid.walls: the wall velocities have a net flux of ") + flux +
+        " cm^2/s into the domain; incompressible flow needs zero");
+  }
+}
+
+void FluidSolver::update_wall_data(double t) {
+  if (!wall_data_) return;
+  for (int n = 0; n < mesh_.n_nodes(); ++n) {
+    if (!dirichlet_[n]) continue;
+    const auto xy = mesh_.node_coordinates(n);
+    const auto u = wall_data_(xy[0], xy[1], t);
+    wall_x_[n] = u[0];
+    wall_y_[n] = u[1];
+  }
+  check_wall_flux();
+}
 
 void FluidSolver::impose_walls() {
   for (int n = 0; n < mesh_.n_nodes(); ++n) {
@@ -133,6 +149,7 @@ void FluidSolver::check_fields(const char* where, double t) const {
 
 void FluidSolver::stokes_step(double t_next) {
   const auto t0 = std::chrono::steady_clock::now();
+  update_wall_data(t_next);
   const double rho = options_.density;
   // Eq. 28 right-hand side: (rho/dt) M u^n + rho M g (+ rho M f) (+ explicit extra stress).
   Eigen::VectorXd fx = (rho / dt_) * (ops_->mass() * ux_);
@@ -162,6 +179,7 @@ void FluidSolver::stokes_step(double t_next) {
 
 void FluidSolver::advection_step(double t_next) {
   const auto t0 = std::chrono::steady_clock::now();
+  update_wall_data(t_next);
   // u~ = u^{n+1/3} at the feet of the characteristics.
   Eigen::VectorXd tx;
   Eigen::VectorXd ty;
@@ -229,6 +247,7 @@ std::size_t FluidSolver::memory_bytes() const {
   std::size_t b = ops_->memory_bytes() + stokes_->memory_bytes();
   if (beta_block_) b += beta_block_->memory_bytes();
   b += sizeof(double) * static_cast<std::size_t>(4 * mesh_.n_nodes() + pressure_mesh_.n_nodes());
+  b += rheology_->memory_bytes();
   return b;
 }
 

@@ -57,6 +57,8 @@ class FluidSolver {
   using BodyForce = std::function<std::array<double, 2>(double x, double y, double t)>;
   /// Velocity field (cm/s) at (x, y).
   using VelocityField = std::function<std::array<double, 2>(double x, double y)>;
+  /// Time-dependent wall velocity (cm/s) at boundary point (x, y) and time t (s).
+  using WallData = std::function<std::array<double, 2>(double x, double y, double t)>;
 
   /// Builds meshes, operators and factorisations for time step dt (s). The velocity starts at
   /// rest inside and at the wall data on the boundary; pressure 0. Throws std::invalid_argument
@@ -90,6 +92,11 @@ class FluidSolver {
   void set_initial_velocity(const VelocityField& u0);
   /// Optional body force in Eq. 28 (empty function = none).
   void set_body_force(BodyForce f) { body_force_ = std::move(f); }
+  /// Optional time-dependent wall data u_Gamma(x, y, t) (Eq. 4), replacing options.walls from
+  /// the next sub-step on: each sub-step evaluates it at its t_next (empty function = the
+  /// constant options.walls). Used for unsteady exact solutions (start-up Poiseuille flow).
+  /// Each evaluation checks zero net flux (std::invalid_argument otherwise).
+  void set_wall_data(WallData f) { wall_data_ = std::move(f); }
   /// (u, v, p) at (x, y) by P1 interpolation (velocity on the h mesh, pressure on the 2h mesh).
   /// Throws std::out_of_range for a point outside the rectangle (see StructuredMesh::locate).
   FluidSample sample(double x, double y) const;
@@ -118,6 +125,8 @@ class FluidSolver {
 
  private:
   void impose_walls();
+  void update_wall_data(double t);
+  void check_wall_flux() const;
   void check_fields(const char* where, double t) const;
   RheologyContext context(double t) const;
 
@@ -135,6 +144,7 @@ class FluidSolver {
   std::unique_ptr<VelocityBlockSolver> beta_block_;  // only if beta != alpha and beta > 0
   std::unique_ptr<AdvectionScheme> advection_;
   BodyForce body_force_;
+  WallData wall_data_;
   Eigen::VectorXd ux_;
   Eigen::VectorXd uy_;
   Eigen::VectorXd p_;

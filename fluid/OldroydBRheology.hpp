@@ -58,6 +58,10 @@ class OldroydBRheology final : public Rheology {
                       Eigen::VectorXd& fy) const final;
   void advance(const RheologyContext& ctx) final;
   std::size_t n_state_values() const final { return c_.size(); }
+  std::size_t memory_bytes() const final { return bytes_per_node() * (c_.size() / 3); }
+  /// Per velocity node: C and its update (2 x 3 doubles), the nodal gradient (4 doubles) and
+  /// triangle count (1 int) of advance(), the solid indicator (1 double).
+  static constexpr std::size_t bytes_per_node() { return 11 * sizeof(double) + sizeof(int); }
   std::vector<double> state() const final { return c_; }
   void set_state(const std::vector<double>& values) final;
   void set_solid_fraction(const Eigen::VectorXd& chi) final;

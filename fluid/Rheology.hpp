@@ -38,6 +38,8 @@ class Rheology {
   virtual void advance(const RheologyContext& /*ctx*/) {}
   /// Number of doubles of the model's state (0 for newtonian) and get/set for restarts.
   virtual std::size_t n_state_values() const { return 0; }
+  /// Bytes the model holds for its fields, including the transient peak of advance().
+  virtual std::size_t memory_bytes() const { return 0; }
   virtual std::vector<double> state() const { return {}; }
   virtual void set_state(const std::vector<double>& /*values*/) {}
   /// Solid indicator per velocity node, chi in [0, 1] (1 inside a particle), from the coupler:

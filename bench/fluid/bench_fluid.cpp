@@ -1,8 +1,13 @@
 // bench_fluid: cost of the fluid sub-steps on the seed's 2 x 8 cm channel (Case A parameters:
 // rho 1, eta 0.01, g = -981, dt = 0.01), a printed table, never a timed assertion.
 //
-//   bench_fluid                      runs every (h, threads) row, each in its own process
-//   bench_fluid <1/h> <threads> [n]  one row: n timed steps (default 10) after 2 warm-up steps
+//   bench_fluid                      runs every (h, threads, rheology) row, each in its own
+//                                    process: Newtonian at h = 1/48, 1/96, 1/144, Oldroyd-B at
+//                                    1/96 (issue 7: its step cost relative to Newtonian)
+//   bench_fluid <1/h> <threads> [n] [rheology]
+//                                    one row: n timed steps (default 10) after 2 warm-up steps;
+//                                    rheology newtonian (default) or oldroyd-b (lambda_r = 3 s,
+//                                    eta_s / eta = 0.5, the model defaults)
 //
 // Columns: Uzawa it = Uzawa-CG iterations per Stokes sub-step; MG it = multigrid-CG iterations
 // per step and velocity component, summed over all velocity solves of the step (0 = Cholesky);
@@ -27,9 +32,10 @@ using dlm::fluid::FluidSolver;
 
 namespace {
 
-int run_row(int inv_h, int threads, int n_steps) {
+int run_row(int inv_h, int threads, int n_steps, const std::string& rheology) {
   FluidOptions o;  // seed Case A defaults: 2 x 8 cm, rho 1, eta 0.01, g -981
   o.h = 1.0 / inv_h;
+  o.rheology = rheology;
   o.n_threads = threads;
   const double dt = 0.01;
   const auto t0 = std::chrono::steady_clock::now();
@@ -63,11 +69,12 @@ int run_row(int inv_h, int threads, int n_steps) {
   const double umax =
       std::max(s.velocity_x().cwiseAbs().maxCoeff(), s.velocity_y().cwiseAbs().maxCoeff());
   std::printf(
-      "| 1/%-3d | %7d | %7d | %2d | %8.2f | %8.2f | %7.1f | %8.2f | %6.1f | %6.1f | %8.1f | %8.1f "
+      "| 1/%-3d | %-10s | %7d | %7d | %2d | %8.2f | %8.2f | %7.1f | %8.2f | %6.1f | %6.1f | %8.1f "
+      "| %8.1f "
       "| %5.2f | %5.1f |\n",
-      inv_h, 2 * s.mesh().n_nodes(), s.pressure_mesh().n_nodes(), threads, 1e3 * stokes / n_steps,
-      1e3 * advection / n_steps, 1e3 * (stokes + advection) / n_steps, setup,
-      static_cast<double>(iterations) / n_steps,
+      inv_h, rheology.c_str(), 2 * s.mesh().n_nodes(), s.pressure_mesh().n_nodes(), threads,
+      1e3 * stokes / n_steps, 1e3 * advection / n_steps, 1e3 * (stokes + advection) / n_steps,
+      setup, static_cast<double>(iterations) / n_steps,
       static_cast<double>(block.multigrid_iterations() - mg0) / (2.0 * n_steps), peak_mb,
       dlm::fluid::estimate_memory_bytes(o) / 1048576.0,
       static_cast<double>(s.stokes_solver().velocity_block().factor_nonzeros()) /
@@ -83,21 +90,29 @@ int main(int argc, char** argv) {
   // else, so the benchmark asks for passive waiting (before the OpenMP runtime starts).
   setenv("OMP_WAIT_POLICY", "passive", 0);
   if (argc >= 3) {
-    return run_row(std::atoi(argv[1]), std::atoi(argv[2]), argc >= 4 ? std::atoi(argv[3]) : 10);
+    return run_row(std::atoi(argv[1]), std::atoi(argv[2]), argc >= 4 ? std::atoi(argv[3]) : 10,
+                   argc >= 5 ? argv[4] : "newtonian");
   }
   std::printf(
-      "| h     | vel dofs | p dofs | th | Stokes ms | advect ms | step ms | setup s | Uzawa it | "
+      "| h     | rheology   | vel dofs | p dofs | th | Stokes ms | advect ms | step ms | setup s | "
+      "Uzawa it | "
       "MG it | peak MB | est. MB | L nnz/row | Courant |\n");
   std::printf(
-      "|-------|---------|---------|----|----------|----------|---------|----------|--------|------"
+      "|-------|------------|---------|---------|----|----------|----------|---------|----------|--"
+      "------|------"
       "|-------|----|----------|-------|-------|\n");
   std::fflush(stdout);
-  for (int inv_h : {48, 96, 144}) {
+  struct Row {
+    int inv_h;
+    const char* rheology;
+  };
+  for (const Row row :
+       {Row{48, "newtonian"}, Row{96, "newtonian"}, Row{96, "oldroyd-b"}, Row{144, "newtonian"}}) {
     for (int threads : {1, 2}) {
-      const std::string cmd =
-          std::string(argv[0]) + " " + std::to_string(inv_h) + " " + std::to_string(threads);
+      const std::string cmd = std::string(argv[0]) + " " + std::to_string(row.inv_h) + " " +
+                              std::to_string(threads) + " 10 " + row.rheology;
       if (std::system(cmd.c_str()) != 0)
-        std::printf("row 1/%d, %d threads failed\n", inv_h, threads);
+        std::printf("row 1/%d, %d threads, %s failed\n", row.inv_h, threads, row.rheology);
       std::fflush(stdout);
     }
   }

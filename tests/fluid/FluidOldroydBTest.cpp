@@ -218,9 +218,13 @@ TEST(OldroydB, NewtonianAllocatesNoStressField) {
   EXPECT_EQ(s.rheology().name(), "newtonian");
   EXPECT_EQ(s.rheology().n_state_values(), 0u);
   EXPECT_TRUE(s.state().rheology.empty());
+  EXPECT_EQ(s.rheology().memory_bytes(), 0u);
   o.rheology = "oldroyd-b";
   FluidSolver v(o, 0.01);
   EXPECT_EQ(v.rheology().n_state_values(), 3u * v.mesh().n_nodes());
+  // the conformation field is counted in the solver's memory and in the estimate
+  EXPECT_EQ(v.memory_bytes() - s.memory_bytes(), v.rheology().memory_bytes());
+  EXPECT_GE(v.rheology().memory_bytes(), 6 * sizeof(double) * v.mesh().n_nodes());
   EXPECT_DOUBLE_EQ(v.rheology().implicit_viscosity(), 0.5 * o.viscosity);
 }
 
