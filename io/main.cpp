@@ -1,5 +1,5 @@
 /// \file main.cpp
-/// The `dlmfd` command line: run, check, keys. Exit codes (DESIGN.md section 3): 0 done,
+/// The `dlmfd` command line: run, check, keys, study. Exit codes (DESIGN.md section 3): 0 done,
 /// 2 bad input (nothing written), 3 numerical failure (last good state saved), 1 anything else.
 
 #include <unistd.h>
@@ -17,6 +17,7 @@
 #include "io/RunDriver.hpp"
 #include "io/RunRecord.hpp"
 #include "io/SceneConfig.hpp"
+#include "io/Study.hpp"
 
 namespace {
 
@@ -28,6 +29,8 @@ constexpr const char* kUsage =
     "              [--restart DIR/checkpoint.h5]   continue a run exactly\n"
     "  dlmfd check SCENE.json [--set key.path=value]...   validate, print the resolved scene\n"
     "  dlmfd keys                                         print the scene key reference\n"
+    "  dlmfd study STUDY.json [--out DIR] [--jobs N] [--force] [--quiet]   error-vs-run-time\n"
+    "              ladder (dlmfd study --keys: the STUDY.json key reference)\n"
     "  dlmfd --version | --help\n";
 
 struct Args {
@@ -145,6 +148,8 @@ int main(int argc, char** argv) {
       std::cout << "dlmfd " << dlm::io::version_string() << "\n";
       return 0;
     }
+    if (argc >= 2 && std::string(argv[1]) == "study")  // io/Study.hpp
+      return dlm::io::study_command(std::vector<std::string>(argv + 2, argv + argc));
     const Args a = parse_args(argc, argv);
     if (a.command == "keys") {
       std::cout << dlm::io::config_reference_markdown();
