@@ -192,6 +192,7 @@ void read_study(JsonReader r, const Json* raw, StudyConfig& s,
     read_override_map(ctx, child(raw, "set"), "/set", base);
   }
   const std::size_t nf = r.array_size("families");
+  if (nf == 0 && !ctx.document) r.fail("families", "a study needs at least one family");
   for (std::size_t f = 0; f < nf; ++f) {
     JsonReader fam = r.element("families", f, "the option families (required, at least one)");
     const Json* fraw = element_of(raw, "families", f);
@@ -206,6 +207,7 @@ void read_study(JsonReader r, const Json* raw, StudyConfig& s,
                 "index of the family's reference run for 'finest' metrics (-1: the last)");
     std::vector<std::vector<std::pair<std::string, std::string>>> family_runs;
     const std::size_t nr = fam.array_size("runs");
+    if (nr == 0 && !ctx.document) fam.fail("runs", "a family needs at least one run");
     for (std::size_t k = 0; k < nr; ++k) {
       JsonReader run =
           fam.element("runs", k, "the runs: each {\"scene.key.path\": value, ...} (required)");
@@ -224,7 +226,6 @@ void read_study(JsonReader r, const Json* raw, StudyConfig& s,
     for (const auto& other : s.families)
       if (other.name == family.name)
         throw ConfigError(ctx.file, fp + "/name", "'" + family.name + "' is used twice");
-    if (nr == 0) throw ConfigError(ctx.file, fp + "/runs", "a family needs at least one run");
     if (reference >= static_cast<int>(nr))
       throw ConfigError(ctx.file, fp + "/reference",
                         "must be a run index below " + std::to_string(nr) + " (or -1: the last)");
@@ -244,6 +245,7 @@ void read_study(JsonReader r, const Json* raw, StudyConfig& s,
   for (const auto& f : s.families) family_choices.push_back({f.name, ""});
   if (ctx.document) family_choices.push_back({"<family name>", ""});
   const std::size_t nm = r.array_size("metrics");
+  if (nm == 0 && !ctx.document) r.fail("metrics", "a study needs at least one metric");
   for (std::size_t i = 0; i < nm; ++i) {
     StudyMetric m;
     read_metric(r.element("metrics", i, "the error metrics (required, at least one)"),
@@ -310,6 +312,10 @@ void check_metric(const StudyConfig& s, const StudyMetric& m, const std::string&
     throw ConfigError(s.file, mp + (key.empty() ? "" : "/" + key), rule);
   };
   if (!is_name(m.name)) fail("name", "must be non-empty letters, digits, '_' or '-'");
+  if (m.kind.empty()) fail("kind", "is required: particle, event or probe");
+  if (m.kind != "event" && m.quantity.empty()) fail("quantity", "is required for kind " + m.kind);
+  if (m.kind != "event" && m.statistic.empty()) fail("statistic", "is required for kind " + m.kind);
+  if (m.kind == "event" && m.event.empty()) fail("event", "is required: kissing or tumbling");
   const bool particle_stat = m.statistic == "end" || m.statistic == "at" || m.statistic == "mean" ||
                              m.statistic == "trajectory";
   const bool probe_stat = m.statistic == "profile" || m.statistic == "point";
@@ -396,8 +402,6 @@ StudyConfig load_study(const std::string& file) {
   if (!is_name(s.name))
     throw ConfigError(file, "/name", "must be non-empty letters, digits, '_' or '-'");
   if (s.scene_file.empty()) throw ConfigError(file, "/scene", "a study needs its scene file");
-  if (s.families.empty()) throw ConfigError(file, "/families", "a study needs at least one family");
-  if (s.metrics.empty()) throw ConfigError(file, "/metrics", "a study needs at least one metric");
   const fs::path scene = fs::path(s.scene_file).is_absolute()
                              ? fs::path(s.scene_file)
                              : fs::path(file).parent_path() / s.scene_file;
