@@ -7,6 +7,7 @@
 #include "coupler/ParticleMeshOperators.hpp"
 #include "coupler/RigidityAssembly.hpp"
 #include "fluid/FluidSolver.hpp"
+#include "fluid/Rheology.hpp"
 #include "particles/CollisionForces.hpp"
 #include "particles/CollisionModel.hpp"
 #include "particles/DryDynamics.hpp"
@@ -47,44 +48,55 @@ Eigen::Matrix2d rotation(double theta) {
 
 }  // namespace
 
-Scene::Scene(const SceneOptions& o) : options_(o), time_(o.time.start) {
-  if (!o.fluid && !o.particles) throw std::invalid_argument("a scene needs a fluid or particles");
+std::vector<std::string> Scene::plan(const SceneOptions& o) {
+  std::vector<std::string> m;
+  std::vector<std::string> left_out;
   if (o.particles) {
-    particles_ = std::make_unique<particles::ParticleSystem>(*o.particles);
-    modules_.push_back("particles: " + std::to_string(particles_->n_bodies()) +
-                       " bodies, mesh h_p = " + fmt(o.particles->mesh_h));
+    m.push_back("particles: " + std::to_string(o.particles->bodies.size()) +
+                " bodies, mesh h_p = " + fmt(o.particles->mesh_h));
+  } else {
+    left_out.push_back("particles, collisions, rigidity step (no bodies)");
   }
   if (o.fluid) {
-    fluid_ = std::make_unique<fluid::FluidSolver>(*o.fluid, o.time.dt);
-    const auto& m = fluid_->mesh();
-    modules_.push_back("fluid: " + o.fluid->rheology + ", advection " + o.fluid->advection + ", " +
-                       std::to_string(m.nx()) + " x " + std::to_string(m.ny()) +
-                       " cells of h = " + fmt(m.h()) + ", pressure mesh 2h");
+    const fluid::FluidOptions& f = *o.fluid;
+    const long nx = std::lround(f.lx / f.h), ny = std::lround(f.ly / f.h);
+    m.push_back("fluid: " + f.rheology + ", advection " + f.advection + ", " + std::to_string(nx) +
+                " x " + std::to_string(ny) + " cells of h = " + fmt(f.h) + ", pressure mesh 2h");
+    const bool polymer = fluid::make_rheology(f)->n_state_values() > 0;
+    m.push_back(std::string("fluid fields: velocity (2 per node), pressure (2h mesh)") +
+                (polymer ? ", conformation tensor (3 per node)" : ""));
+    if (polymer && o.particles)
+      m.push_back("polymer stress: zero inside the bodies (solid indicator per step)");
+    if (!polymer) left_out.push_back("polymer stress and conformation field (" + f.rheology + ")");
+  } else if (o.particles) {
+    left_out.push_back("fluid, projection, rigidity step (dry particles)");
   }
-  const auto describe_collisions = [&](const particles::CollisionModel& model) {
-    const bool several = particles_->n_bodies() > 1;
-    return "collision: " + model.name() +
-           (model.has_forces() ? (several ? " (cell-list neighbour search and walls)"
-                                          : " (one body: walls only, no neighbour search)")
-                               : " (no forces)");
-  };
-  if (particles_ && !fluid_) {
-    dry_ = std::make_unique<particles::DryDynamics>(*particles_);
-    modules_.push_back(describe_collisions(dry_->collision_model()));
-    modules_.push_back("integrator: " + dry_->integrator().name() +
-                       " (dry: gravity applied by the integrator)");
+  if (o.particles) {
+    const auto model = particles::make_collision_model(o.particles->collision);
+    const bool several = o.particles->bodies.size() > 1;
+    m.push_back("collision: " + model->name() +
+                (model->has_forces() ? (several ? " (cell-list neighbour search and walls)"
+                                                : " (one body: walls only, no neighbour search)")
+                                     : " (no forces)"));
+    m.push_back("integrator: " + o.particles->integrator.model +
+                (o.fluid ? "" : " (dry: gravity applied by the integrator)"));
+    if (o.fluid) m.push_back("rigidity: " + o.rigidity.solver);
   }
+  for (const auto& l : left_out) m.push_back("not built: " + l);
+  return m;
+}
+
+Scene::Scene(const SceneOptions& o) : options_(o), time_(o.time.start), modules_(plan(o)) {
+  if (!o.fluid && !o.particles) throw std::invalid_argument("a scene needs a fluid or particles");
+  if (o.particles) particles_ = std::make_unique<particles::ParticleSystem>(*o.particles);
+  if (o.fluid) fluid_ = std::make_unique<fluid::FluidSolver>(*o.fluid, o.time.dt);
+  if (particles_ && !fluid_) dry_ = std::make_unique<particles::DryDynamics>(*particles_);
   if (particles_ && fluid_) {
-    if (fluid_->rheology().n_state_values() > 0)
-      modules_.push_back("polymer stress: zero inside the bodies (solid indicator per step)");
     collision_model_ = particles::make_collision_model(o.particles->collision);
     collision_forces_ = std::make_unique<particles::CollisionForces>(*particles_, *collision_model_,
                                                                      particles_->n_bodies() > 1);
     integrator_ = particles::make_particle_integrator(o.particles->integrator);
     rigidity_ = make_rigidity_solver(o.rigidity);
-    modules_.push_back(describe_collisions(*collision_model_));
-    modules_.push_back("integrator: " + integrator_->name());
-    modules_.push_back(std::string("rigidity: ") + rigidity_->name());
     u_prev_ = particles_->velocities();
     omega_prev_ = particles_->angular_velocities();
     impose_initial_rigid_motion();

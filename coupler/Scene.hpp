@@ -76,8 +76,11 @@ class Scene {
   double dt() const { return options_.time.dt; }
   const SceneOptions& options() const { return options_; }
 
-  /// What this scene built, one line per module (e.g. "rigidity: direct").
+  /// What this scene built, one line per module (e.g. "rigidity: direct"), then the fields it
+  /// stores and "not built: ..." lines for what it leaves out (plan(options)).
   const std::vector<std::string>& modules() const { return modules_; }
+  /// The same lines from the options alone, without building anything (`dlmfd check`).
+  static std::vector<std::string> plan(const SceneOptions& options);
   /// Wall time per sub-step so far, by sub-step name.
   const std::map<std::string, SubstepTime>& timers() const { return timers_; }
   /// Largest relative rigidity residual (RigidityResult::residual) over all steps, and the

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "coupler/Scene.hpp"
 #include "io/ConfigError.hpp"
 #include "io/RunDriver.hpp"
 #include "io/RunRecord.hpp"
@@ -28,6 +29,7 @@ constexpr const char* kUsage =
     "  dlmfd run   SCENE.json [--out DIR] [--force] [--quiet] [--set key.path=value]...\n"
     "              [--restart DIR/checkpoint.h5]   continue a run exactly\n"
     "  dlmfd check SCENE.json [--set key.path=value]...   validate, print the resolved scene\n"
+    "                                                     and (stderr) what a run builds\n"
     "  dlmfd keys                                         print the scene key reference\n"
     "  dlmfd study STUDY.json [--out DIR] [--jobs N] [--force] [--quiet]   error-vs-run-time\n"
     "              ladder (dlmfd study --keys: the STUDY.json key reference)\n"
@@ -80,6 +82,9 @@ int cmd_check(const Args& a) {
   const auto config = dlm::io::load_scene(a.scene, a.overrides);
   for (const auto& w : config.warnings) std::cerr << "warning: " << w << "\n";
   std::cout << config.resolved_json << "\n";
+  // What a run of this scene would build and store (stderr: stdout stays the scene JSON).
+  std::cerr << "a run builds:\n";
+  for (const auto& m : dlm::coupler::Scene::plan(config.scene)) std::cerr << "  " << m << "\n";
   return 0;
 }
 

@@ -306,6 +306,26 @@ TEST(Configs, EveryShippedSceneChecks) {
   EXPECT_GE(n, 3);
 }
 
+TEST(Configs, CheckListsWhatARunBuildsAndLeavesOut) {
+  const std::string dir = std::string(DLMFD_SOURCE_DIR) + "/configs/";
+  const Result fluid = run("check " + dir + "poiseuille.json");
+  ASSERT_EQ(fluid.code, 0) << fluid.output;
+  EXPECT_NE(fluid.output.find("a run builds:"), std::string::npos);
+  EXPECT_NE(fluid.output.find("not built: particles, collisions, rigidity step (no bodies)"),
+            std::string::npos);
+  EXPECT_NE(fluid.output.find("not built: polymer stress and conformation field (newtonian)"),
+            std::string::npos);
+  const Result viscoelastic = run("check " + dir + "oldroyd_b_pair.json");
+  EXPECT_NE(viscoelastic.output.find("conformation tensor (3 per node)"), std::string::npos);
+  EXPECT_NE(viscoelastic.output.find("rigidity: uzawa-cg"), std::string::npos);
+  EXPECT_EQ(viscoelastic.output.find("not built"), std::string::npos) << viscoelastic.output;
+  const Result single = run("check " + dir + "single_disk_settling.json");
+  EXPECT_NE(single.output.find("one body: walls only, no neighbour search"), std::string::npos);
+  const Result dry = run("check " + dir + "dry_head_on.json");
+  EXPECT_NE(dry.output.find("not built: fluid, projection, rigidity step (dry particles)"),
+            std::string::npos);
+}
+
 }  // namespace
 
 namespace {

@@ -3,6 +3,7 @@
 // torque on an ellipse.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "coupler/Scene.hpp"
@@ -46,14 +47,26 @@ TEST(Scene, BuildsOnlyWhatTheSceneNeeds) {
   coupler::Scene fluid_only(pure);
   EXPECT_TRUE(fluid_only.has_fluid());
   EXPECT_FALSE(fluid_only.has_particles());
-  ASSERT_EQ(fluid_only.modules().size(), 1u);
+  const auto has = [](const coupler::Scene& scene, const std::string& line) {
+    for (const auto& m : scene.modules())
+      if (m.rfind(line, 0) == 0) return true;
+    return false;
+  };
   EXPECT_EQ(fluid_only.modules()[0].rfind("fluid: newtonian", 0), 0u);
+  EXPECT_TRUE(has(fluid_only, "not built: particles, collisions, rigidity step"));
+  EXPECT_TRUE(has(fluid_only, "not built: polymer stress and conformation field"));
+  EXPECT_FALSE(has(fluid_only, "fluid fields: velocity (2 per node), pressure (2h mesh), conf"));
+  EXPECT_EQ(fluid_only.modules(), coupler::Scene::plan(pure)) << "check lists what run builds";
 
   auto dry = s;
   dry.fluid.reset();
   coupler::Scene particles_only(dry);
   EXPECT_FALSE(particles_only.has_fluid());
-  for (const auto& m : particles_only.modules()) EXPECT_EQ(m.find("rigidity"), std::string::npos);
+  for (const auto& m : particles_only.modules()) {
+    if (m.rfind("not built", 0) != 0) {
+      EXPECT_EQ(m.find("rigidity"), std::string::npos);
+    }
+  }
 
   coupler::Scene both(s);
   bool rigidity = false, single = false;
@@ -63,6 +76,8 @@ TEST(Scene, BuildsOnlyWhatTheSceneNeeds) {
   }
   EXPECT_TRUE(rigidity);
   EXPECT_TRUE(single) << "one body needs no neighbour search";
+  EXPECT_TRUE(has(particles_only, "not built: fluid, projection, rigidity step"));
+  EXPECT_EQ(both.modules(), coupler::Scene::plan(s));
 }
 
 TEST(Scene, DensityMatchedDiskAtRestStaysAtRestUnderGravity) {
@@ -175,9 +190,16 @@ TEST(Scene, OldroydBStressIsZeroInsideTheBodyAndAbsentForNewtonian) {
   auto s = channel(1.0 / 32, 1.0 / 24, 0.1);
   coupler::Scene newtonian(s);
   EXPECT_EQ(newtonian.fluid().state().rheology.size(), 0u);  // no viscoelastic storage at all
+  EXPECT_EQ(newtonian.fluid().rheology().memory_bytes(), 0u);
   s.fluid->rheology = "oldroyd-b";
   s.fluid->viscosity = 0.3;
   coupler::Scene scene(s);
+  const auto listed = [&](const std::string& line) {
+    return std::find(scene.modules().begin(), scene.modules().end(), line) != scene.modules().end();
+  };
+  EXPECT_TRUE(listed(
+      "fluid fields: velocity (2 per node), pressure (2h mesh), conformation tensor (3 per node)"));
+  EXPECT_TRUE(listed("polymer stress: zero inside the bodies (solid indicator per step)"));
   run(scene, 10);
   const auto c = scene.fluid().state().rheology;
   const auto& mesh = scene.fluid().mesh();
