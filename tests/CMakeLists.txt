@@ -1,5 +1,6 @@
 # One test executable per module folder; each folder's CMakeLists.txt calls dlm_add_tests().
-# Labels: unit, convergence, regression, scene. The whole suite runs in CI (README test command).
+# Labels: unit, convergence, regression, scene, stability. The whole suite runs in CI (README
+# test command).
 
 # dlm_add_tests(NAME name SOURCES ... LIBS ... [LABELS ...])
 function(dlm_add_tests)
@@ -14,7 +15,7 @@ function(dlm_add_tests)
                                   ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()
 
-foreach(module fluid particles coupler io cli)
+foreach(module fluid particles coupler io cli stability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
