@@ -121,9 +121,16 @@ void read_metric(JsonReader r, const std::vector<Choice>& families, StudyMetric&
             {"point", "probe: value at the sample nearest point, at the last output"}},
            "how the quantity is reduced to one number (kinds particle and probe)");
   r.choice("event", m.event,
-           {{"kissing", "first local minimum of the surface gap of two disks (parabolic vertex)"},
+           {{"kissing",
+             "first minimum of the surface gap of two disks that is the smallest sample "
+             "within +-span (parabolic vertex)"},
+            {"drafting", "first time the surface gap of two disks falls below gap (linear in t)"},
             {"tumbling", "first time the line of centres passes horizontal (linear in time)"}},
            "kind event: which event time");
+  r.number("span", m.span, Range::non_negative(1e6), "s",
+           "event kissing: a minimum counts if no sample within +-span is smaller (0: the first "
+           "local minimum; 0.1 s: scripts/dkt_metrics.py at its 0.1 s output cadence)");
+  r.number("gap", m.gap, Range::positive(1e4), "cm", "event drafting: the surface gap threshold");
   r.integer("body", m.body, -1, 1000000000, "particle: body index (-1: the largest over bodies)");
   r.integer("other", m.other, 0, 1000000000, "event: the second body (the first is body)");
   r.number("t", m.t, Range::any(kMaxTime), "s", "statistic at: the time");
@@ -286,7 +293,7 @@ void check_metric_on_run(const StudyConfig& s, const StudyMetric& m, const std::
       if (m.other >= n || m.other == m.body || m.body < 0)
         throw ConfigError(s.file, mp + "/other",
                           "an event needs two different bodies below " + std::to_string(n));
-      if (m.event == "kissing")
+      if (m.event == "kissing" || m.event == "drafting")
         for (int b : {m.body, m.other})
           if (c.scene.particles->bodies[static_cast<std::size_t>(b)].shape != "disk")
             throw ConfigError(s.file, mp + "/event",
@@ -315,7 +322,10 @@ void check_metric(const StudyConfig& s, const StudyMetric& m, const std::string&
   if (m.kind.empty()) fail("kind", "is required: particle, event or probe");
   if (m.kind != "event" && m.quantity.empty()) fail("quantity", "is required for kind " + m.kind);
   if (m.kind != "event" && m.statistic.empty()) fail("statistic", "is required for kind " + m.kind);
-  if (m.kind == "event" && m.event.empty()) fail("event", "is required: kissing or tumbling");
+  if (m.kind == "event" && m.event.empty())
+    fail("event", "is required: kissing, drafting or tumbling");
+  if (m.kind == "event" && m.event == "drafting" && !(m.gap > 0.0))
+    fail("gap", "event drafting needs the gap threshold (cm)");
   const bool particle_stat = m.statistic == "end" || m.statistic == "at" || m.statistic == "mean" ||
                              m.statistic == "trajectory";
   const bool probe_stat = m.statistic == "profile" || m.statistic == "point";

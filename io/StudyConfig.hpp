@@ -51,9 +51,11 @@ enum class StudyReference { exact, finest, reference_run };
 ///      trapezoidal rule), trajectory (max over the run's output times t <= until of the
 ///      difference to the reference run's series, interpolated linearly in time; quantity may
 ///      also be position |X - X_ref| or velocity |U - U_ref|; body -1 = the largest over bodies);
-///  - event: kissing (first local minimum of the surface gap of two disks, refined by the
-///      vertex of the parabola through the three samples) or tumbling (first time the line of
-///      centres passes horizontal, interpolated linearly), a time in s;
+///  - event: kissing (first minimum of the surface gap of two disks that is the smallest
+///      sample within +-span, that window inside the run, refined by the vertex of the parabola
+///      through the three samples around it), drafting (first time the surface gap falls below
+///      `gap`, linear in time) or tumbling (first time the line of centres passes horizontal,
+///      linear in time), in s;
 ///  - probe: quantity u|v|p of probe `probe` at the last output time, statistic profile (max or
 ///      rms difference along the probe to an exact polynomial in x or y, or to the reference
 ///      run's probe at the same points) or point (the sample nearest `point`).
@@ -63,15 +65,17 @@ struct StudyMetric {
   std::string kind;       ///< particle | event | probe
   std::string quantity;   ///< particle: x y theta u v omega speed position velocity; probe: u v p
   std::string statistic;  ///< particle: end at mean trajectory; probe: profile point
-  std::string event;      ///< event: kissing | tumbling
+  std::string event;      ///< event: kissing | drafting | tumbling
   int body = 0;           ///< particle: body index (-1: every body, trajectory only)
   int other = 1;          ///< event: the second body
   double t = 0.0;         ///< particle/at: time, s
   std::array<double, 2> window{0.0, 0.0};  ///< particle/mean: [t0, t1], s
   double until = -1.0;                     ///< particle/trajectory: last time, s (< 0: the end)
-  std::string probe;                       ///< probe: name in output.probes
-  std::string norm = "max";                ///< probe/profile: max | rms
-  std::array<double, 2> point{0.0, 0.0};   ///< probe/point: the sample nearest this point, cm
+  double span = 0.1;  ///< event/kissing: a minimum must be the smallest sample within +-span, s
+  double gap = 0.0;   ///< event/drafting: the surface gap threshold, cm
+  std::string probe;  ///< probe: name in output.probes
+  std::string norm = "max";               ///< probe/profile: max | rms
+  std::array<double, 2> point{0.0, 0.0};  ///< probe/point: the sample nearest this point, cm
   StudyReference reference = StudyReference::finest;
   double exact = std::numeric_limits<double>::quiet_NaN();  ///< exact value (scalar metrics)
   std::string variable = "y";                               ///< exact polynomial: x or y

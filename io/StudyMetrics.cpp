@@ -111,16 +111,35 @@ double event_time(const StudyMetric& m, const RunOutputs& run) {
   const auto& a = run.bodies.at(static_cast<std::size_t>(m.body));
   const auto& b = run.bodies.at(static_cast<std::size_t>(m.other));
   const std::size_t n = std::min(a.size(), b.size());
+  const double radii = m.event == "tumbling" ? 0.0
+                                             : run.radii.at(static_cast<std::size_t>(m.body)) +
+                                                   run.radii.at(static_cast<std::size_t>(m.other));
+  auto gap = [&](std::size_t i) {
+    return std::hypot(a[i][1] - b[i][1], a[i][2] - b[i][2]) - radii;
+  };
+  if (m.event == "drafting") {
+    for (std::size_t i = 1; i < n; ++i) {
+      const double g0 = gap(i - 1), g1 = gap(i);
+      if (g1 >= m.gap) continue;
+      return a[i - 1][0] + (g0 - m.gap) / (g0 - g1) * (a[i][0] - a[i - 1][0]);  // linear in t
+    }
+    return kNaN;
+  }
   if (m.event == "kissing") {
-    const double radii = run.radii.at(static_cast<std::size_t>(m.body)) +
-                         run.radii.at(static_cast<std::size_t>(m.other));
-    auto gap = [&](std::size_t i) {
-      return std::hypot(a[i][1] - b[i][1], a[i][2] - b[i][2]) - radii;
+    // First local minimum of the surface gap (g[i] < g[i-1], g[i] <= g[i+1]) that is also the
+    // smallest sample within +-span, the whole window inside the run: at a fine output cadence
+    // the gap wiggles by 1e-5 cm at the start and along the kissing plateau.
+    auto smallest_around = [&](std::size_t i) {
+      // the whole window +-span must lie inside the run (a 1e-9 cm dip at t = 0 is no kiss)
+      if (a[i][0] - a[0][0] < m.span - kTimeTol || a[n - 1][0] - a[i][0] < m.span - kTimeTol)
+        return false;
+      for (std::size_t j = 0; j < n; ++j)
+        if (std::abs(a[j][0] - a[i][0]) <= m.span + kTimeTol && gap(j) < gap(i)) return false;
+      return true;
     };
-    // First local minimum of the surface gap: g[i] < g[i-1] and g[i] <= g[i+1].
     for (std::size_t i = 1; i + 1 < n; ++i) {
       const double g0 = gap(i - 1), g1 = gap(i), g2 = gap(i + 1);
-      if (!(g1 < g0 && g1 <= g2)) continue;
+      if (!(g1 < g0 && g1 <= g2) || !smallest_around(i)) continue;
       // Vertex of the parabola through the three samples (Press et al., Numerical Recipes,
       // 3rd ed., Eq. 10.3.1).
       const double t0 = a[i - 1][0], t1 = a[i][0], t2 = a[i + 1][0];

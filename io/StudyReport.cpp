@@ -34,6 +34,12 @@ std::string md_num(double x, const char* f = "%.3g") {
   return s.empty() ? "-" : s;
 }
 
+/// A Markdown table cell: '|' escaped.
+std::string md_cell(std::string s) {
+  for (std::size_t i = 0; (i = s.find('|', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\|");
+  return s;
+}
+
 /// A CSV cell: quoted when it holds a comma, a quote or a line break (RFC 4180).
 std::string csv_cell(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -68,7 +74,7 @@ std::optional<std::size_t> reference_of(const StudyConfig& s, const StudyMetric&
 
 bool evaluated(const StudyConfig& s, const StudyMetric& m, std::size_t i) {
   const bool is_ref = s.reference_run && i == *s.reference_run;
-  return is_ref ? m.reference == StudyReference::reference_run || m.families.empty()
+  return is_ref ? m.reference == StudyReference::reference_run  // as checked in load_study
                 : m.applies_to(s.runs[i].family);
 }
 
@@ -181,14 +187,14 @@ void write_study_tables(const StudyConfig& s, const std::vector<RunOutcome>& out
     if (m.reference == StudyReference::exact && !m.polynomial.empty()) {
       std::string poly;
       for (const auto& [pw, c] : m.polynomial) {
-        if (!poly.empty()) poly += " + ";
-        poly += format_number(c);
+        if (!poly.empty()) poly += c < 0.0 ? " - " : " + ";
+        poly += format_number(poly.empty() ? c : std::abs(c));
         if (pw > 0) append(poly, " ", m.variable);
         if (pw > 1) append(poly, "^", std::to_string(pw));
       }
       ref += ": " + poly;
     }
-    md += "| `" + m.name + "` | " + what + " | " + ref + " | " +
+    md += "| `" + m.name + "` | " + md_cell(what) + " | " + md_cell(ref) + " | " +
           (m.relative ? "relative" : "absolute") +
           (m.families.empty() ? ""
                               : " (families: " +
@@ -209,7 +215,9 @@ void write_study_tables(const StudyConfig& s, const std::vector<RunOutcome>& out
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
     const auto& r = s.runs[i];
     const auto& o = outcomes[i];
-    std::string p = "-";
+    std::string p;  // the family's parameter, else the run's own overrides
+    for (const auto& [key, value] : r.own) append(p, p.empty() ? "" : ", ", key, " = ", value);
+    if (p.empty()) p = "-";
     for (const auto& f : s.families)
       if (f.name == r.family && !f.parameter.empty())
         p = (f.inverse ? "1/" : "") + f.parameter + " = " + md_num(r.abscissa, "%.6g");

@@ -73,7 +73,8 @@ def main():
                 pts.append((w, e))
             if not pts:
                 continue
-            pts.sort()
+            # joined in the family's order (coarse to fine), not by wall time: on a loaded
+            # machine a finer run may happen to finish faster
             label = fam
             for o in orders:
                 if o["family"] == fam and o["metric"] == m:

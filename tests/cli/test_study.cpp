@@ -272,7 +272,7 @@ TEST_F(Study, FluidDtLadderMatchesTheRunsAndIsFirstOrderAndRecordsAFailedRun) {
     return ss.str();
   }();
   EXPECT_NE(md.find("| dt-2 | time.dt = 0.01 | done |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| broken-0 | - | failed |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| broken-0 | fluid.max_speed = 0.5 | failed |"), std::string::npos) << md;
 }
 
 TEST_F(Study, DryKLadderAgainstTheFinestRunAndReuse) {
@@ -377,6 +377,21 @@ TEST_F(Study, PlotIsWrittenWhenMatplotlibIsThere) {
   EXPECT_EQ(r.output.find("skipped"), std::string::npos) << r.output;
   ASSERT_TRUE(fs::exists(out / "study.png"));
   EXPECT_GT(fs::file_size(out / "study.png"), 10000u);
+}
+
+TEST(StudyConfigs, EveryShippedStudyIsValid) {
+  // configs/studies/*.json: the study and every run's scene pass all checks (nothing is run).
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(std::string(DLMFD_SOURCE_DIR) + "/configs/studies")) {
+    if (e.path().extension() != ".json") continue;
+    EXPECT_NO_THROW({
+      const auto s = dlm::io::load_study(e.path().string());
+      EXPECT_GE(s.runs.size(), 4u) << e.path();
+      EXPECT_FALSE(s.description.empty()) << e.path();
+    }) << e.path();
+    ++n;
+  }
+  EXPECT_EQ(n, 4);
 }
 
 TEST(StudyKeys, DocsStudiesMdHoldsTheGeneratedKeyReference) {
