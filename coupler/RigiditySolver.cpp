@@ -38,10 +38,17 @@ RigidityResult RigiditySolver::solve(const RigidityProblem& p) const {
     throw std::invalid_argument("RigiditySolver: inconsistent problem sizes");
   RigidityResult res;
   solve_cluster(p, res);
+  measure(p, res.u, &res);
+  return res;
+}
+
+double RigiditySolver::measure(const RigidityProblem& p, const Eigen::VectorXd& u,
+                               RigidityResult* out) {
+  const Eigen::Index nl = p.n_local();
   // Measure rigidity: ||D[Pi u]||_{L2(P)}^2 = (Pi u)^T K (Pi u) per body.
-  auto body_nodes = [&](const Eigen::VectorXd& u, const RigidityProblem::Body& body) {
+  auto body_nodes = [&](const Eigen::VectorXd& v, const RigidityProblem::Body& body) {
     Eigen::VectorXd up(2 * body.n_nodes);
-    const Eigen::VectorXd ux = p.pi * u.head(nl), uy = p.pi * u.tail(nl);
+    const Eigen::VectorXd ux = p.pi * v.head(nl), uy = p.pi * v.tail(nl);
     up << ux.segment(body.offset, body.n_nodes), uy.segment(body.offset, body.n_nodes);
     return up;
   };
@@ -53,10 +60,11 @@ RigidityResult RigiditySolver::solve(const RigidityProblem& p) const {
     const Eigen::VectorXd dev = up - body.r * rigid;
     return std::sqrt(std::max(0.0, dev.dot(body.k * dev)) / body.area);
   };
-  res.rigid.clear();
+  double residual = 0.0, rms = 0.0;
+  if (out) out->rigid.clear();
   for (const auto& body : p.bodies) {
     Eigen::Vector3d rigid;
-    const double strain = strain_of(body_nodes(res.u, body), body, rigid);
+    const double strain = strain_of(body_nodes(u, body), body, rigid);
     // Relative to the strain the step started from plus the body's own rate (|U| + |omega| R)/R,
     // R = sqrt(|P| / pi): dimensionless, and defined when the fluid starts at rest.
     double start_strain = 0.0;
@@ -68,11 +76,15 @@ RigidityResult RigiditySolver::solve(const RigidityProblem& p) const {
     const double scale =
         start_strain + (rigid.head<2>().norm() + std::abs(rigid[2]) * radius) / radius;
     const double relative = scale > 0.0 ? strain / scale : strain;
-    res.rms_strain_rate = std::max(res.rms_strain_rate, strain);
-    res.residual = std::max(res.residual, relative);
-    res.rigid.push_back(rigid);
+    rms = std::max(rms, strain);
+    residual = std::max(residual, relative);
+    if (out) out->rigid.push_back(rigid);
   }
-  return res;
+  if (out) {
+    out->rms_strain_rate = rms;
+    out->residual = residual;
+  }
+  return residual;
 }
 
 const std::vector<RigiditySolverInfo>& rigidity_solvers() {

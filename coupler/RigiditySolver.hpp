@@ -32,6 +32,12 @@ class RigiditySolver {
  protected:
   explicit RigiditySolver(const RigidityOptions& options) : options_(options) {}
   virtual void solve_cluster(const RigidityProblem& problem, RigidityResult& result) const = 0;
+  /// The rigidity residual of velocity u (2 n_local): per body the rms strain rate of Pi u
+  /// relative to the strain the step started from plus the body's own rate; the largest over
+  /// the cluster. Fills result's residual, rms_strain_rate and rigid if `out` is given. The
+  /// value logged per step and the one iterative solvers must bring below rigidity.tol.
+  static double measure(const RigidityProblem& problem, const Eigen::VectorXd& u,
+                        RigidityResult* out = nullptr);
   RigidityOptions options_;
 };
 

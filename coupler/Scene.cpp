@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "coupler/ParticleMeshOperators.hpp"
@@ -100,6 +101,63 @@ Scene::Scene(const SceneOptions& o) : options_(o), time_(o.time.start), modules_
     u_prev_ = particles_->velocities();
     omega_prev_ = particles_->angular_velocities();
     impose_initial_rigid_motion();
+    // Energy guard reference: E^0 plus the kinetic energy of the box moving at the fastest wall
+    // speed (what wall-driven flow can reach), plus a floor of 1e-12 of the hydrostatic scale
+    // rho_f |g| ly |Omega| (so that round-off of a scene at rest does not trip it).
+    const fluid::FluidOptions& f = *o.fluid;
+    double wall = 0.0;
+    for (const auto& w : f.walls) wall = std::max(wall, std::hypot(w.u, w.v));
+    const double area = f.lx * f.ly;
+    const double rho_max = std::max(f.density, particles_->densities().maxCoeff());
+    energy_reference_ = mechanical_energy() + 0.5 * rho_max * wall * wall * area +
+                        1e-12 * f.density * std::hypot(f.gravity[0], f.gravity[1]) * f.ly * area;
+  }
+}
+
+double Scene::mechanical_energy() const {
+  // Kinetic: rho_f/2 int_Omega |u|^2 (lumped mass; the fluid fills the bodies) plus the bodies'
+  // excess (rho_s - rho_f)/2 int_P |U + omega x r|^2 = (1 - rho_f/rho_s)(M|U|^2 + I omega^2)/2.
+  const double rho_f = options_.fluid->density;
+  const auto& ux = fluid_->velocity_x();
+  const auto& uy = fluid_->velocity_y();
+  double e = 0.5 * rho_f *
+             (fluid_->lumped_mass().array() * (ux.array().square() + uy.array().square())).sum();
+  const Eigen::Vector2d g(options_.fluid->gravity[0], options_.fluid->gravity[1]);
+  const double lx = options_.fluid->lx, ly = options_.fluid->ly;
+  for (int k = 0; k < particles_->n_bodies(); ++k) {
+    const double rho_s = particles_->densities()[k];
+    const double m = particles_->masses()[k];
+    const double excess = 1.0 - rho_f / rho_s;
+    e += 0.5 * excess *
+         (m * particles_->velocities().col(k).squaredNorm() +
+          particles_->inertias()[k] * particles_->angular_velocities()[k] *
+              particles_->angular_velocities()[k]);
+    // Buoyant potential (rho_s - rho_f) V g.(c - x) >= 0, c the box corner of least potential.
+    const Eigen::Vector2d x = particles_->positions().col(k);
+    double p = 0.0;
+    for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(lx, 0),
+                                     Eigen::Vector2d(0, ly), Eigen::Vector2d(lx, ly)})
+      p = std::max(p, excess * m * g.dot(c - x));
+    e += p;
+  }
+  return e;
+}
+
+void Scene::check_energy() const {
+  const double growth = options_.particles->integrator.max_energy_growth;
+  if (growth < 0.0) return;
+  const double e = mechanical_energy();
+  if (!(e <= (1.0 + growth) * energy_reference_)) {
+    std::ostringstream msg;
+    msg << "energy guard at t = " << time_ << " s (step " << step_
+        << "): the mechanical energy (fluid and body kinetic + buoyant potential) is " << e
+        << " erg/cm, more than (1 + particles.integrator.max_energy_growth = " << growth << ") x "
+        << energy_reference_
+        << " erg/cm (initial energy + wall-driven scale); the usual causes are a stiff contact "
+           "for the collision sub-steps (raise particles.integrator.substeps or use cvode), "
+           "bodies started within the collision range, or an unstable coupling (bodies much "
+           "lighter than the fluid)";
+    throw CouplingFailure(msg.str());
   }
 }
 
@@ -118,6 +176,7 @@ SceneState Scene::state() const {
     s.u_prev = u_prev_;
     s.omega_prev = omega_prev_;
     s.first_step = first_step_;
+    s.energy_reference = energy_reference_;
   }
   if (dry_) {
     const auto d = dry_->state();
@@ -141,6 +200,7 @@ void Scene::set_state(const SceneState& s) {
     u_prev_ = s.u_prev.cols() == n ? s.u_prev : s.u;
     omega_prev_ = s.omega_prev.size() == n ? s.omega_prev : s.omega;
     first_step_ = s.first_step;
+    if (fluid_) energy_reference_ = s.energy_reference;
   }
   if (fluid_) fluid_->set_state(s.fluid);
   if (dry_) dry_->set_state({s.dry_time, s.dry_step, s.dry_initial_energy});
@@ -231,6 +291,7 @@ void Scene::step() {
   }
   ++step_;
   time_ = t_next;
+  if (particles_ && fluid_) check_energy();
 }
 
 void Scene::recover_particle_velocity() {

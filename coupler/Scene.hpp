@@ -51,6 +51,7 @@ struct SceneState {
   double dry_time = 0.0;   ///< particles::DryDynamics::State (dry runs)
   long dry_step = 0;
   double dry_initial_energy = 0.0;
+  double energy_reference = 0.0;  ///< coupled runs: reference of the energy guard, erg/cm
 };
 
 /// Wall time per sub-step: total seconds and number of calls.
@@ -103,6 +104,10 @@ class Scene {
   /// the sizes do not match.
   void set_state(const SceneState& state);
 
+  /// Mechanical energy (fluid + bodies kinetic, bodies' buoyant potential), erg/cm; 0 for runs
+  /// without both fluid and particles.
+  double energy() const { return fluid_ && particles_ ? mechanical_energy() : 0.0; }
+
   /// Particle-mesh nodes of body k in world coordinates at the current position (cm).
   Eigen::Matrix2Xd body_nodes(int k) const;
 
@@ -113,6 +118,11 @@ class Scene {
   void advection_step();             // Eq. 29
   void rigidity_step();              // Eq. 30
   void impose_initial_rigid_motion();
+  /// Fluid + body kinetic energy and the bodies' buoyant potential, erg per cm of depth.
+  double mechanical_energy() const;
+  /// Throws CouplingFailure when mechanical_energy() exceeds (1 + max_energy_growth) times
+  /// energy_reference_.
+  void check_energy() const;
   void update_solid_fraction();
   /// Calls fn(node id, position relative to the centre) for each interior fluid node inside
   /// body k (signed distance < 0).
@@ -141,6 +151,7 @@ class Scene {
   Eigen::VectorXd collision_ang_acc_;
   Eigen::VectorXd ux_old_, uy_old_;  ///< u^n, kept for Eq. 30
   double max_rigidity_residual_ = 0.0;
+  double energy_reference_ = 0.0;  ///< E^0 + wall-driven scale (+ floor), erg/cm
   double last_rigidity_residual_ = 0.0;
   long rigidity_iterations_ = 0;
   long last_rigidity_iterations_ = 0;

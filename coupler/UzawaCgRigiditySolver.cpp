@@ -150,7 +150,12 @@ void UzawaCgRigiditySolver::solve_cluster(const RigidityProblem& p, RigidityResu
       lambda += alpha * w;
       u -= alpha * q;
       g -= alpha * bq;
-      if (g.norm() <= std::max(options_.tol * g0, floor(u))) break;
+      // Converged when ||K Pi u|| is down by tol and the logged residual (measure) is below
+      // tol too; past 1e-3 tol on ||K Pi u|| or at round-off, stop and let the log show it.
+      const double gn = g.norm();
+      if (gn <= std::max(options_.tol * g0, floor(u)) &&
+          (gn <= std::max(1e-3 * options_.tol * g0, floor(u)) || measure(p, u) <= options_.tol))
+        break;
       z = precondition(g);
       const double gz_new = g.dot(z);
       w = z + (gz_new / gz) * w;

@@ -58,6 +58,7 @@ void write_checkpoint(const std::string& path, const coupler::SceneState& s,
     write_attribute(g.id(), "dry_time", s.dry_time);
     write_attribute(g.id(), "dry_step", static_cast<long long>(s.dry_step));
     write_attribute(g.id(), "dry_initial_energy", s.dry_initial_energy);
+    write_attribute(g.id(), "energy_reference", s.energy_reference);
     put(g.id(), "fluid_ux", s.fluid.ux);
     put(g.id(), "fluid_uy", s.fluid.uy);
     put(g.id(), "fluid_p", s.fluid.p);
@@ -91,6 +92,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     s.dry_time = read_double_attribute(g.id(), "dry_time");
     s.dry_step = read_int_attribute(g.id(), "dry_step");
     s.dry_initial_energy = read_double_attribute(g.id(), "dry_initial_energy");
+    s.energy_reference = read_double_attribute(g.id(), "energy_reference");
     s.fluid.ux = get_vector(g.id(), "fluid_ux");
     s.fluid.uy = get_vector(g.id(), "fluid_uy");
     s.fluid.p = get_vector(g.id(), "fluid_p");

@@ -195,7 +195,9 @@ void read_particles(JsonReader r, particles::ParticleOptions& p, const std::stri
   g.number("max_penetration", io.max_penetration, Range::positive(10.0), "",
            "failure bound: a gap below -this x the smaller bounding radius stops the run (exit 3)");
   g.number("max_energy_growth", io.max_energy_growth, Range::any(1e6), "",
-           "dry runs: mechanical energy above (1 + this) x initial stops the run (< 0: off)");
+           "energy guard (exit 3): dry runs, kinetic + gravity potential energy above (1 + this) x "
+           "initial; with a fluid, fluid + body kinetic + buoyant potential energy above (1 + "
+           "this) x (initial + box at the fastest wall speed) (< 0: off)");
   g.finish();
   r.finish();
 }

@@ -56,7 +56,9 @@ struct IntegratorOptions {
                                    ///< smaller bounding radius throws ParticleFailure, fraction
   double max_energy_growth = 0.5;  ///< dry runs: kinetic + gravity potential energy above
                                    ///< (1 + this) x its initial value throws ParticleFailure
-                                   ///< (explicit instability), fraction; < 0 disables
+                                   ///< (explicit instability), fraction; < 0 disables. The
+                                   ///< coupler applies the same bound to runs with a fluid
+                                   ///< (coupler::Scene::check_energy)
 };
 
 struct ParticleOptions {
