@@ -43,6 +43,8 @@ INSTANTIATE_TEST_SUITE_P(Ci, StabilityCase,
                          ::testing::Values("density_2", "dry_spring_k1e9_substep",
                                            "dry_spring_k1e12_substep",
                                            "fluid_glowinski_eps1e-8_substep", "touching_substep",
-                                           "cavity_re100_courant2", "oldroyd_b_couette_wi10"));
+                                           "cavity_re100_courant2", "oldroyd_b_couette_wi10",
+                                           "fluid_glowinski_eps1e-5_substep", "touching_cvode",
+                                           "density_0p1_direct"));
 
 }  // namespace
