@@ -249,4 +249,35 @@ void JsonReader::finish() {
   }
 }
 
+Json parse_json_object(const std::string& text, const std::string& file, const std::string& what) {
+  // Reject duplicate keys, which nlohmann-json would silently merge.
+  std::vector<std::vector<std::string>> keys;
+  std::string duplicate;
+  auto cb = [&](int, Json::parse_event_t ev, Json& parsed) {
+    if (ev == Json::parse_event_t::object_start) keys.emplace_back();
+    if (ev == Json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    if (ev == Json::parse_event_t::key && !keys.empty()) {
+      const auto k = parsed.get<std::string>();
+      if (std::find(keys.back().begin(), keys.back().end(), k) != keys.back().end() &&
+          duplicate.empty())
+        duplicate = k;
+      keys.back().push_back(k);
+    }
+    return true;
+  };
+  Json root;
+  try {
+    root = Json::parse(text, cb);
+  } catch (const Json::exception& e) {
+    std::string msg = e.what();
+    const auto cut = msg.find("] ");
+    if (cut != std::string::npos) msg = msg.substr(cut + 2);
+    throw ConfigError(file, "", "not valid JSON: " + msg);
+  }
+  if (!duplicate.empty())
+    throw ConfigError(file, "", "key '" + duplicate + "' appears twice in one object");
+  if (!root.is_object()) throw ConfigError(file, "", what + " must be a JSON object");
+  return root;
+}
+
 }  // namespace dlm::io

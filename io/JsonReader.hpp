@@ -16,6 +16,11 @@ namespace dlm::io {
 
 using Json = nlohmann::ordered_json;
 
+/// Parses `text` (the contents of `file`) as a JSON object. Throws ConfigError (exit 2) for
+/// invalid JSON, a key that appears twice in one object (nlohmann-json would silently keep one
+/// of the values) or a document that is not an object ("<what> must be a JSON object").
+Json parse_json_object(const std::string& text, const std::string& file, const std::string& what);
+
 /// Allowed interval of a number.
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();

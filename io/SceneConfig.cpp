@@ -244,37 +244,6 @@ void apply_override(Json& root, const std::string& file, const std::string& item
   }
 }
 
-Json parse_json(const std::string& text, const std::string& file) {
-  // Reject duplicate keys, which nlohmann-json would silently merge.
-  std::vector<std::vector<std::string>> keys;
-  std::string duplicate;
-  auto cb = [&](int, Json::parse_event_t ev, Json& parsed) {
-    if (ev == Json::parse_event_t::object_start) keys.emplace_back();
-    if (ev == Json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-    if (ev == Json::parse_event_t::key && !keys.empty()) {
-      const auto k = parsed.get<std::string>();
-      if (std::find(keys.back().begin(), keys.back().end(), k) != keys.back().end() &&
-          duplicate.empty())
-        duplicate = k;
-      keys.back().push_back(k);
-    }
-    return true;
-  };
-  Json root;
-  try {
-    root = Json::parse(text, cb);
-  } catch (const Json::exception& e) {
-    std::string msg = e.what();
-    const auto cut = msg.find("] ");
-    if (cut != std::string::npos) msg = msg.substr(cut + 2);
-    throw ConfigError(file, "", "not valid JSON: " + msg);
-  }
-  if (!duplicate.empty())
-    throw ConfigError(file, "", "key '" + duplicate + "' appears twice in one object");
-  if (!root.is_object()) throw ConfigError(file, "", "a scene must be a JSON object");
-  return root;
-}
-
 /// The one walk over the scene schema; in document mode it lists every key.
 void read_scene(JsonReader r, SceneConfig& c) {
   auto& s = c.scene;
@@ -321,7 +290,7 @@ void read_scene(JsonReader r, SceneConfig& c) {
 
 SceneConfig parse_scene(const std::string& text, const std::string& file,
                         const std::vector<std::string>& overrides) {
-  Json root = parse_json(text, file);
+  Json root = parse_json_object(text, file, "a scene");
   for (const auto& o : overrides) apply_override(root, file, o);
   SceneConfig c;
   c.file = file;

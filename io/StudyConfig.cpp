@@ -25,38 +25,6 @@ bool is_name(const std::string& s) {
   });
 }
 
-/// Parses the study text; a duplicate key is refused (same rule as scenes: nlohmann-json
-/// would silently keep one of the two values).
-Json parse_study_json(const std::string& text, const std::string& file) {
-  std::vector<std::vector<std::string>> keys;
-  std::string duplicate;
-  auto cb = [&](int, Json::parse_event_t ev, Json& parsed) {
-    if (ev == Json::parse_event_t::object_start) keys.emplace_back();
-    if (ev == Json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-    if (ev == Json::parse_event_t::key && !keys.empty()) {
-      const auto k = parsed.get<std::string>();
-      if (std::find(keys.back().begin(), keys.back().end(), k) != keys.back().end() &&
-          duplicate.empty())
-        duplicate = k;
-      keys.back().push_back(k);
-    }
-    return true;
-  };
-  Json root;
-  try {
-    root = Json::parse(text, cb);
-  } catch (const Json::exception& e) {
-    std::string msg = e.what();
-    const auto cut = msg.find("] ");
-    if (cut != std::string::npos) msg = msg.substr(cut + 2);
-    throw ConfigError(file, "", "not valid JSON: " + msg);
-  }
-  if (!duplicate.empty())
-    throw ConfigError(file, "", "key '" + duplicate + "' appears twice in one object");
-  if (!root.is_object()) throw ConfigError(file, "", "a study must be a JSON object");
-  return root;
-}
-
 /// A map of scene key path -> value (`{"fluid.h": 0.03125}`), read from the raw JSON: its keys
 /// are scene paths, not study keys. `r` has registered the key and checked it is an object.
 void read_override_map(const ReadContext& ctx, const Json* raw, const std::string& path,
@@ -400,7 +368,7 @@ StudyConfig load_study(const std::string& file) {
   s.file = file;
   s.text = ss.str();
   s.name = fs::path(file).stem().string();
-  const Json root = parse_study_json(s.text, file);
+  const Json root = parse_json_object(s.text, file, "a study");
   ReadContext ctx{file, false, {}};
   Json resolved = Json::object();
   std::vector<std::pair<std::string, std::string>> base, reference_overrides;
