@@ -13,27 +13,14 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include "tests/cli/Shell.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-/// Runs a shell command, capturing stdout and stderr.
-Result shell(const std::string& cmd_line) {
-  Result r;
-  const std::string cmd = cmd_line + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (p && fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = p ? pclose(p) : -1;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using dlm::test::Result;
+using dlm::test::shell;
 
 Result run(const std::string& args) {
   return shell(std::string(DLMFD_BINARY) + " " + args);
