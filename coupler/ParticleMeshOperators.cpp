@@ -1,5 +1,6 @@
 #include "coupler/ParticleMeshOperators.hpp"
 
+#include <map>
 #include <vector>
 
 namespace dlm::coupler {
@@ -69,6 +70,32 @@ Eigen::MatrixXd rigid_modes(const Eigen::Matrix2Xd& nodes, const Eigen::Vector2d
     r(n + i, 2) = nodes(0, i) - centre.x();
   }
   return r;
+}
+
+}  // namespace dlm::coupler
+
+namespace dlm::coupler {
+
+Eigen::SparseMatrix<double> boundary_mass_matrix(const Eigen::Matrix2Xd& nodes,
+                                                 const Eigen::Matrix3Xi& triangles) {
+  std::map<std::pair<int, int>, int> count;  // edge (low, high) -> triangles holding it
+  for (Eigen::Index t = 0; t < triangles.cols(); ++t)
+    for (int e = 0; e < 3; ++e) {
+      const int a = triangles(e, t), b = triangles((e + 1) % 3, t);
+      ++count[{std::min(a, b), std::max(a, b)}];
+    }
+  std::vector<Eigen::Triplet<double>> t;
+  for (const auto& [edge, c] : count) {
+    if (c != 1) continue;
+    const double len = (nodes.col(edge.first) - nodes.col(edge.second)).norm();
+    t.emplace_back(edge.first, edge.first, len / 3.0);  // 1D P1 mass: len/6 [2 1; 1 2]
+    t.emplace_back(edge.second, edge.second, len / 3.0);
+    t.emplace_back(edge.first, edge.second, len / 6.0);
+    t.emplace_back(edge.second, edge.first, len / 6.0);
+  }
+  Eigen::SparseMatrix<double> s(nodes.cols(), nodes.cols());
+  s.setFromTriplets(t.begin(), t.end());
+  return s;
 }
 
 }  // namespace dlm::coupler

@@ -27,6 +27,11 @@ P1Triangle p1_triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 Eigen::SparseMatrix<double> particle_mass_matrix(const Eigen::Matrix2Xd& nodes,
                                                  const Eigen::Matrix3Xi& triangles);
 
+/// n x n consistent P1 mass matrix of the mesh boundary (int over dP of phi_i phi_j, the edges
+/// that belong to one triangle only), cm.
+Eigen::SparseMatrix<double> boundary_mass_matrix(const Eigen::Matrix2Xd& nodes,
+                                                 const Eigen::Matrix3Xi& triangles);
+
 /// 2n x 2n matrix of int D[u]:D[v] (component-blocked), symmetric positive semi-definite.
 Eigen::SparseMatrix<double> deformation_matrix(const Eigen::Matrix2Xd& nodes,
                                                const Eigen::Matrix3Xi& triangles);

@@ -70,9 +70,12 @@ RigidityProblem assemble_rigidity_problem(const std::vector<RigidBodyInput>& bod
       load[np + offset + i] = b.delta_rho_over_dt * pu_old_y[offset + i] -
                               drho * (cy - f.gravity.y()) + bi.density * acy;
     }
-    // Apply W per body, in place.
-    const Eigen::VectorXd lx = b.w * load.segment(offset, n),
-                          ly = b.w * load.segment(np + offset, n);
+    // Apply W per body, in place; less what the viscous sub-steps applied.
+    Eigen::VectorXd lx = b.w * load.segment(offset, n), ly = b.w * load.segment(np + offset, n);
+    if (bi.applied_force.size()) {
+      lx -= bi.applied_force.head(n);
+      ly -= bi.applied_force.tail(n);
+    }
     load.segment(offset, n) = lx;
     load.segment(np + offset, n) = ly;
     p.bodies.push_back(std::move(b));

@@ -4,10 +4,13 @@
 /// bodies from plain fluid and particle data, and writes the result back. Right-hand side, per
 /// velocity component (RigidityProblem.hpp for the matrices):
 ///
-///   b = D u^{n+2/3} + Pi^T W [ (rho_s - rho_f)/dt Pi u^n - (rho_s - rho_f)(c - g) + rho_s A_c ]
+///   b = D u^{n+2/3} + Pi^T ( W [ (rho_s - rho_f)/dt Pi u^n - (rho_s - rho_f)(c - g) + rho_s A_c ]
+///                            - f_a )
 ///
 /// with D = rho_f m_i / dt, c = (u^{n+2/3}.grad) u^{n+2/3} at the particle nodes, g gravity and
-/// A_c the collision acceleration of Eq. 27 (a rigid field A_c + alpha_c x r).
+/// A_c the collision acceleration of Eq. 27 (a rigid field A_c + alpha_c x r), and f_a the
+/// force that the viscous sub-steps already applied at the particle nodes this step (zero for
+/// the seed's split coupling; the traction coupling, Scene.hpp).
 /// Also: clusters of bodies whose supports share fluid nodes (solved together, DESIGN.md 2.5).
 
 #include <vector>
@@ -29,6 +32,9 @@ struct RigidBodyInput {
   Eigen::Vector2d collision_acc{0.0, 0.0};  ///< A_c, cm/s^2 (Eq. 27)
   double collision_ang_acc = 0.0;           ///< angular part of A_c, rad/s^2
   Eigen::VectorXd convective;               ///< 2n, c at the nodes (component-blocked); empty: 0
+  /// 2n, f_a at the nodes (component-blocked, dyn/cm): the force the viscous sub-steps applied
+  /// to the fluid this step; empty: 0.
+  Eigen::VectorXd applied_force;
 };
 
 /// The fluid side, global nodal vectors (one entry per velocity node).

@@ -94,6 +94,16 @@ const std::vector<RigiditySolverInfo>& rigidity_solvers() {
   return list;
 }
 
+const std::vector<RigiditySolverInfo>& rigidity_couplings() {
+  static const std::vector<RigiditySolverInfo> list = {
+      {"auto", "traction where nu dt / h^2 >= 1 (the viscous regime), else split"},
+      {"traction",
+       "the forces on the bodies' excess mass enter Eqs. 28-29 as a boundary traction "
+       "(drag consistent in the viscous limit; use with fluid.alpha = 1)"},
+      {"split", "the seed's Eqs. 28-30 as written (speeds depend on dt where nu dt / h^2 >> 1)"}};
+  return list;
+}
+
 std::unique_ptr<RigiditySolver> make_rigidity_solver(const RigidityOptions& options) {
   if (options.solver == "uzawa-cg") return std::make_unique<UzawaCgRigiditySolver>(options);
   if (options.solver == "direct") return std::make_unique<DirectRigiditySolver>(options);

@@ -49,6 +49,8 @@ struct RigiditySolverInfo {
 const std::vector<RigiditySolverInfo>& rigidity_solvers();
 /// Throws std::invalid_argument listing the valid names for an unknown one.
 std::unique_ptr<RigiditySolver> make_rigidity_solver(const RigidityOptions& options);
+/// Every coupling of the rigidity step to the viscous sub-steps (rigidity.coupling, Scene.hpp).
+const std::vector<RigiditySolverInfo>& rigidity_couplings();
 
 /// Failure of the rigidity step (no convergence, singular system): exit code 3.
 class CouplingFailure : public std::runtime_error {

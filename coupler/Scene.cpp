@@ -49,6 +49,31 @@ Eigen::Matrix2d rotation(double theta) {
 
 }  // namespace
 
+double viscous_number(const SceneOptions& o) {
+  if (!o.fluid) return 0.0;
+  const fluid::FluidOptions& f = *o.fluid;
+  const double eta = fluid::make_rheology(f)->implicit_viscosity();
+  return eta / f.density * o.time.dt / (f.h * f.h);
+}
+
+std::string resolve_coupling(const SceneOptions& o, std::string* why) {
+  const std::string& c = o.rigidity.coupling;
+  if (c != "auto" && c != "traction" && c != "split")
+    throw std::invalid_argument("unknown rigidity coupling '" + c +
+                                "'; valid: auto, traction, split");
+  const double v = viscous_number(o);
+  const std::string number = "nu dt / h^2 = " + fmt(v);
+  if (c != "auto") {
+    if (why) *why = "chosen; " + number;
+    return c;
+  }
+  const bool traction = v >= kViscousNumberForTraction;
+  if (why)
+    *why = "auto: " + number + (traction ? " >= " : " < ") + fmt(kViscousNumberForTraction) +
+           (traction ? ", viscous regime" : ", the split error is small");
+  return traction ? "traction" : "split";
+}
+
 std::vector<std::string> Scene::plan(const SceneOptions& o) {
   std::vector<std::string> m;
   std::vector<std::string> left_out;
@@ -81,7 +106,11 @@ std::vector<std::string> Scene::plan(const SceneOptions& o) {
                                      : " (no forces)"));
     m.push_back("integrator: " + o.particles->integrator.model +
                 (o.fluid ? "" : " (dry: gravity applied by the integrator)"));
-    if (o.fluid) m.push_back("rigidity: " + o.rigidity.solver);
+    if (o.fluid) {
+      std::string why;
+      const std::string coupling = resolve_coupling(o, &why);
+      m.push_back("rigidity: " + o.rigidity.solver + ", " + coupling + " coupling (" + why + ")");
+    }
   }
   for (const auto& l : left_out) m.push_back("not built: " + l);
   return m;
@@ -98,6 +127,11 @@ Scene::Scene(const SceneOptions& o) : options_(o), time_(o.time.start), modules_
                                                                      particles_->n_bodies() > 1);
     integrator_ = particles::make_particle_integrator(o.particles->integrator);
     rigidity_ = make_rigidity_solver(o.rigidity);
+    traction_ = resolve_coupling(o) == "traction";
+    if (traction_)
+      for (int k = 0; k < particles_->n_bodies(); ++k)
+        boundary_mass_.push_back(
+            boundary_mass_matrix(particles_->mesh(k).nodes, particles_->mesh(k).triangles));
     u_prev_ = particles_->velocities();
     omega_prev_ = particles_->angular_velocities();
     impose_initial_rigid_motion();
@@ -271,9 +305,16 @@ void Scene::step() {
         ScopedTimer t(timers_["recover_particle_velocity"]);
         recover_particle_velocity();  // u^n -> U^n, omega^n
       }
+      std::vector<Eigen::Matrix2Xd> nodes_n;  // P(t^n), for the traction coupling
+      if (traction_)
+        for (int k = 0; k < particles_->n_bodies(); ++k) nodes_n.push_back(body_nodes(k));
       {
         ScopedTimer t(timers_["move_particles"]);
         move_particles();  // X^n -> X^{n+1}, A_c^{n+1}
+      }
+      if (traction_) {
+        ScopedTimer t(timers_["rigidity_step"]);
+        spread_traction(nodes_n);  // forces on the excess mass -> nodal load of Eqs. 28-29
       }
     }
     {
@@ -357,6 +398,56 @@ void Scene::advection_step() {
   fluid_->advection_step(time_ + options_.time.dt);
 }
 
+Eigen::VectorXd Scene::excess_traction(int k, const Eigen::Matrix2Xd& nodes) const {
+  // Net force and torque of the known forces on the excess mass, on the particle mesh (so exact
+  // for its own mass and inertia): N = R^T W [(rho_s - rho_f) g + rho_s (A_c + alpha_c x r)]
+  // (Eqs. 27 and 30), spread as the uniform traction S R (R^T S R)^-1 N with the same N.
+  const auto& tri = particles_->mesh(k).triangles;
+  const Eigen::Vector2d centre = particles_->positions().col(k);
+  const Eigen::Index n = nodes.cols();
+  const Eigen::SparseMatrix<double> w = particle_mass_matrix(nodes, tri);
+  const Eigen::MatrixXd r = rigid_modes(nodes, centre);
+  const double rho_s = particles_->densities()[k];
+  const double drho = rho_s - options_.fluid->density;
+  const Eigen::Vector2d g(options_.fluid->gravity[0], options_.fluid->gravity[1]);
+  const Eigen::Vector2d ac = collision_acc_.col(k);
+  const double alpha = collision_ang_acc_[k];
+  Eigen::VectorXd fx(n), fy(n);
+  for (Eigen::Index p = 0; p < n; ++p) {
+    const double rx = nodes(0, p) - centre.x(), ry = nodes(1, p) - centre.y();
+    fx[p] = drho * g.x() + rho_s * (ac.x() - alpha * ry);
+    fy[p] = drho * g.y() + rho_s * (ac.y() + alpha * rx);
+  }
+  const Eigen::Vector3d net =
+      r.topRows(n).transpose() * (w * fx) + r.bottomRows(n).transpose() * (w * fy);
+  const Eigen::SparseMatrix<double>& s = boundary_mass_[k];
+  Eigen::MatrixXd sr(2 * n, 3);
+  sr.topRows(n) = s * r.topRows(n);
+  sr.bottomRows(n) = s * r.bottomRows(n);
+  return sr * (r.transpose() * sr).ldlt().solve(net);
+}
+
+void Scene::spread_traction(const std::vector<Eigen::Matrix2Xd>& nodes_n) {
+  // At X^n, where u^n carries the bodies until the advection sub-step moves them: a body may
+  // cross cells in one step of an inertial flow. Pi^T spreads (Projection.hpp).
+  const auto& mesh = fluid_->mesh();
+  Eigen::VectorXd fx = Eigen::VectorXd::Zero(mesh.n_nodes());
+  Eigen::VectorXd fy = Eigen::VectorXd::Zero(mesh.n_nodes());
+  for (int k = 0; k < particles_->n_bodies(); ++k) {
+    const Eigen::Matrix2Xd& nodes = nodes_n[k];
+    const Eigen::Index n = nodes.cols();
+    const Eigen::VectorXd f = excess_traction(k, nodes);
+    for (Eigen::Index p = 0; p < n; ++p) {
+      const auto loc = mesh.locate_clamped(nodes(0, p), nodes(1, p));
+      for (int q = 0; q < 3; ++q) {
+        fx[loc.nodes[q]] += loc.weights[q] * f[p];
+        fy[loc.nodes[q]] += loc.weights[q] * f[n + p];
+      }
+    }
+  }
+  fluid_->set_nodal_load(std::move(fx), std::move(fy));
+}
+
 void Scene::rigidity_step() {
   const auto& mesh = fluid_->mesh();
   const auto& ux = fluid_->velocity_x();
@@ -399,6 +490,7 @@ void Scene::rigidity_step() {
       b.convective[p] = u * gu.x() + v * gu.y();
       b.convective[n + p] = u * gv.x() + v * gv.y();
     }
+    if (traction_) b.applied_force = excess_traction(k, b.nodes);  // at X^{n+1}
   }
   // Clusters touch disjoint fluid nodes, so each reads u^{n+2/3} where no other one writes.
   const RigidFluidInput in{&fluid_->lumped_mass(),

@@ -14,6 +14,29 @@
 ///                                  bodies sharing fluid nodes (RigiditySolver).
 /// A scene without particles runs steps 3-4; one without fluid runs the particles alone
 /// (particles::DryDynamics: gravity, walls, collisions).
+///
+/// How Eq. 30 meets the viscous sub-steps (rigidity.coupling):
+///   - "split", the seed: Eqs. 28-29 treat the bodies as fluid and Eq. 30 alone applies the
+///     forces on the bodies' excess mass. Each step Eq. 30 gives a body the impulse of its
+///     buoyant weight and the next viscous sub-steps, which do not know the body is rigid,
+///     spread that momentum into the fluid. Where the viscous number nu dt / h^2 is not small
+///     the speed of a settling body is then set by dt, not by its drag: it tends to
+///     (rho_s - rho_f) |g| dt / rho_f above the drag-limited one (docs/validation.md, viscous
+///     regime; 15x too fast for a Stokes-regime disk at dt = 0.01).
+///   - "traction": the known forces on each body's excess mass (buoyant weight (rho_s - rho_f)
+///     V g and the collision force and torque of Eq. 27), which at steady state the fluid's
+///     drag balances, enter Eqs. 28-29 as a uniform traction on the body's boundary (the
+///     traction of a rigid disk in Stokes flow is nearly uniform), spread at X^n where u^n
+///     carries the body, each viscous sub-step taking the share of its viscosity; Eq. 30 then
+///     applies the rest (excess inertia, convective term, the multiplier). The impulse of a
+///     step is unchanged, and a steady Stokes flow around a rigid body is a fixed point of the
+///     split step when all of the viscosity is in Eq. 28 (alpha = 1, beta = 0: the viscous
+///     solve of Eq. 29 does not see the pressure), so the drag no longer depends on dt.
+///     Nothing is lagged and nothing is stored; the cost is one spread per body and step.
+///     Applied to the light fluid in P(t^n), the weight of a heavy body moving several cells
+///     per step in an inertial flow pushes the fluid ahead of it, so:
+///   - "auto" takes "traction" where nu dt / h^2 >= 1 (nu = implicit viscosity / rho_f) and
+///     "split" below, where the split error is small (resolve_coupling).
 
 #include <map>
 #include <memory>
@@ -21,6 +44,7 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 
 #include "coupler/RigiditySolver.hpp"
 #include "coupler/SceneOptions.hpp"
@@ -59,6 +83,15 @@ struct SubstepTime {
   double seconds = 0.0;
   long calls = 0;
 };
+
+/// nu dt / h^2 of a scene with a fluid (nu = implicit viscosity / rho_f): how far, in mesh
+/// cells squared, the viscous sub-steps spread momentum in one step. 0 without a fluid.
+double viscous_number(const SceneOptions& options);
+/// The viscous number at and above which "auto" takes the traction coupling.
+inline constexpr double kViscousNumberForTraction = 1.0;
+/// rigidity.coupling with "auto" resolved ("traction" or "split"); `why` (if given) receives a
+/// one-line reason. Throws std::invalid_argument for an unknown name.
+std::string resolve_coupling(const SceneOptions& options, std::string* why = nullptr);
 
 class Scene {
  public:
@@ -117,6 +150,11 @@ class Scene {
   void stokes_step();                // Eq. 28
   void advection_step();             // Eq. 29
   void rigidity_step();              // Eq. 30
+  /// Traction coupling: per body the uniform boundary traction of the known forces on its
+  /// excess mass at the particle-mesh nodes `nodes` (world frame, component-blocked, dyn/cm).
+  Eigen::VectorXd excess_traction(int k, const Eigen::Matrix2Xd& nodes) const;
+  /// Traction coupling: the tractions at X^n (nodes_n) as the fluid's nodal load.
+  void spread_traction(const std::vector<Eigen::Matrix2Xd>& nodes_n);
   void impose_initial_rigid_motion();
   /// Fluid + body kinetic energy and the bodies' buoyant potential, erg per cm of depth.
   double mechanical_energy() const;
@@ -150,6 +188,9 @@ class Scene {
   Eigen::Matrix2Xd collision_acc_;  ///< A_c^{n+1} (Eq. 27)
   Eigen::VectorXd collision_ang_acc_;
   Eigen::VectorXd ux_old_, uy_old_;  ///< u^n, kept for Eq. 30
+  bool traction_ = false;            ///< the traction coupling (resolve_coupling)
+  /// Traction coupling: each body's boundary mass matrix (rotation-invariant, built once).
+  std::vector<Eigen::SparseMatrix<double>> boundary_mass_;
   double max_rigidity_residual_ = 0.0;
   double energy_reference_ = 0.0;  ///< E^0 + wall-driven scale (+ floor), erg/cm
   double last_rigidity_residual_ = 0.0;

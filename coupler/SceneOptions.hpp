@@ -18,11 +18,14 @@ struct TimeOptions {
   double dt = 0.01;    ///< s
 };
 
-/// Rigidity sub-step (Eq. 30) solver.
+/// Rigidity sub-step (Eq. 30) solver and its coupling to the viscous sub-steps (Scene.hpp).
 struct RigidityOptions {
   std::string solver = "uzawa-cg";  ///< RigiditySolver name (coupler/RigiditySolver.hpp)
   double tol = 1e-10;               ///< relative residual tolerance
   int max_iter = 1000;              ///< iteration cap of iterative solvers
+  /// How Eq. 30 meets the viscous sub-steps (Scene.hpp): "traction", "split" (the seed), or
+  /// "auto" (resolved by resolve_coupling before a Scene is built).
+  std::string coupling = "auto";
 };
 
 struct SceneOptions {

@@ -169,6 +169,11 @@ void FluidSolver::stokes_step(double t_next) {
     fy += rho * (ops_->mass() * by);
   }
   rheology_->add_stokes_rhs(context(t_next), fx, fy);
+  if (load_x_.size()) {
+    const double share = options_.alpha / (options_.alpha + options_.beta);
+    fx += share * load_x_;
+    fy += share * load_y_;
+  }
   // u^n -> u^{n+1/3}, p^n (warm start) -> p^{n+1/3}.
   const auto r = stokes_->solve(fx, fy, wall_x_, wall_y_, ux_, uy_, p_);
   stats_.stokes_iterations = r.iterations;
@@ -187,8 +192,13 @@ void FluidSolver::advection_step(double t_next) {
   if (options_.beta > 0.0) {
     // Eq. 29, implicit viscous part: ((rho/dt) M + beta eta K) u^{n+2/3} = (rho/dt) M u~.
     const double c = options_.density / dt_;
-    const Eigen::VectorXd fx = c * (ops_->mass() * tx);
-    const Eigen::VectorXd fy = c * (ops_->mass() * ty);
+    Eigen::VectorXd fx = c * (ops_->mass() * tx);
+    Eigen::VectorXd fy = c * (ops_->mass() * ty);
+    if (load_x_.size()) {
+      const double share = options_.beta / (options_.alpha + options_.beta);
+      fx += share * load_x_;
+      fy += share * load_y_;
+    }
     const VelocityBlockSolver& block = beta_block_ ? *beta_block_ : stokes_->velocity_block();
     ux_.swap(tx);  // u~: the initial guess of a multigrid solve (mass-dominated: close)
     uy_.swap(ty);
@@ -201,6 +211,26 @@ void FluidSolver::advection_step(double t_next) {
   rheology_->advance(context(t_next));
   check_fields("advection_step (Eq. 29)", t_next);
   stats_.advection_seconds = seconds_since(t0);
+}
+
+void FluidSolver::set_nodal_load(Eigen::VectorXd fx, Eigen::VectorXd fy) {
+  const Eigen::Index n = mesh_.n_nodes();
+  if (fx.size() != fy.size() || (fx.size() != 0 && fx.size() != n))
+    throw std::invalid_argument("FluidSolver::set_nodal_load: " + std::to_string(fx.size()) +
+                                " and " + std::to_string(fy.size()) + " values for " +
+                                std::to_string(n) + " velocity nodes");
+  if (fx.size() == 0) {
+    load_x_.resize(0);
+    load_y_.resize(0);
+    return;
+  }
+  // F_i is a lumped nodal force: the force density F_i / m_i (P1), whose consistent load is
+  // M (F / m). The mass part of Eqs. 28-29 then answers it with dt F_i / (rho m_i), as the
+  // lumped-mass rigidity step that computed F expects; M m^-1 keeps the net force and, on
+  // this mesh (point-symmetric node patches), the torque of F.
+  const Eigen::VectorXd& m = ops_->lumped_mass();
+  load_x_ = ops_->mass() * fx.cwiseQuotient(m);
+  load_y_ = ops_->mass() * fy.cwiseQuotient(m);
 }
 
 void FluidSolver::set_initial_velocity(const VelocityField& u0) {

@@ -6,14 +6,16 @@
 ///  stokes_step    (Eq. 28, share alpha of the viscosity): find u^{n+1/3}, p^{n+1/3} with
 ///                   (rho/dt) M (u^{n+1/3} - u^n) - rho M g + alpha eta K u^{n+1/3} - B^T p = F,
 ///                   B u^{n+1/3} = 0, u = u_Gamma on the walls, int p = 0,
-///                 F the explicit extra stress of the rheology (0 for newtonian) and an optional
-///                 body force. Solver: Uzawa-CG on the pressure with the Cahouet & Chabard (1988)
-///                 preconditioner, warm-started from p^n; velocity block by multigrid-CG on
-///                 the nested meshes (large meshes) or sparse Cholesky factored once
-///                 (options.velocity_solver; StokesSolver, VelocityBlockSolver).
+///                 F the explicit extra stress of the rheology (0 for newtonian), an optional
+///                 body force and share alpha of an optional nodal load. Solver: Uzawa-CG on the
+///                 pressure with the Cahouet & Chabard (1988) preconditioner, warm-started from
+///                 p^n; velocity block by multigrid-CG on the nested meshes (large meshes) or
+///                 sparse Cholesky factored once (options.velocity_solver; StokesSolver,
+///                 VelocityBlockSolver).
 ///  advection_step (Eq. 29, share beta): backward characteristics (CharacteristicsAdvection)
 ///                 u~ = u^{n+1/3} o X, then the implicit viscous solve
-///                   (rho/dt) M (u^{n+2/3} - u~) + beta eta K u^{n+2/3} = 0, u = u_Gamma,
+///                   (rho/dt) M (u^{n+2/3} - u~) + beta eta K u^{n+2/3} = share beta of the
+///                   nodal load (0 without one), u = u_Gamma,
 ///                 by the same velocity-block solver (shared with Eq. 28 when alpha = beta),
 ///                 multigrid-CG started from u~.
 ///  (the rigidity step, Eq. 30, is the coupler's: it overwrites velocity_x()/velocity_y() at the
@@ -92,6 +94,16 @@ class FluidSolver {
   void set_initial_velocity(const VelocityField& u0);
   /// Optional body force in Eq. 28 (empty function = none).
   void set_body_force(BodyForce f) { body_force_ = std::move(f); }
+  /// Optional nodal load for the next step: a lumped nodal force F_i (dyn/cm), i.e. the force
+  /// density F_i / m_i, entering as its consistent load M (F / m) (so that the mass part of
+  /// the sub-steps answers it with dt F_i / (rho m_i), as a lumped-mass model of the fluid
+  /// expects). Share alpha / (alpha + beta) of it enters the right-hand side of Eq. 28 and
+  /// share beta / (alpha + beta) that of the viscous solve of Eq. 29, so that each viscous
+  /// sub-step carries the share of the load that matches its share of the viscosity (a flow in
+  /// which the viscous stress balances the load is then a fixed point of both). Empty vectors =
+  /// none. Used by the coupler for the lagged multiplier force of the consistent rigidity
+  /// coupling (coupler/Scene.hpp). Throws std::invalid_argument for a size mismatch.
+  void set_nodal_load(Eigen::VectorXd fx, Eigen::VectorXd fy);
   /// Optional time-dependent wall data u_Gamma(x, y, t) (Eq. 4), replacing options.walls from
   /// the next sub-step on: each sub-step evaluates it at its t_next (empty function = the
   /// constant options.walls). Used for unsteady exact solutions (start-up Poiseuille flow).
@@ -145,6 +157,8 @@ class FluidSolver {
   std::unique_ptr<AdvectionScheme> advection_;
   BodyForce body_force_;
   WallData wall_data_;
+  Eigen::VectorXd load_x_;  // nodal load (set_nodal_load); empty = none
+  Eigen::VectorXd load_y_;
   Eigen::VectorXd ux_;
   Eigen::VectorXd uy_;
   Eigen::VectorXd p_;

@@ -49,6 +49,9 @@ std::vector<Choice> integrator_choices() {
 std::vector<Choice> rigidity_choices() {
   return to_choices(coupler::rigidity_solvers());
 }
+std::vector<Choice> rigidity_coupling_choices() {
+  return to_choices(coupler::rigidity_couplings());
+}
 std::vector<Choice> field_choices() {
   return {{"velocity", "fluid velocity at the velocity-mesh nodes"},
           {"pressure", "pressure at the pressure-mesh (2h) nodes"},

@@ -18,6 +18,7 @@ std::vector<Choice> shape_choices();
 std::vector<Choice> collision_choices();
 std::vector<Choice> integrator_choices();
 std::vector<Choice> rigidity_choices();
+std::vector<Choice> rigidity_coupling_choices();
 std::vector<Choice> field_choices();
 
 }  // namespace dlm::io

@@ -3,8 +3,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
+#include "coupler/Scene.hpp"
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
 #include "io/ModelCatalog.hpp"
@@ -26,7 +28,10 @@ void read_wall(JsonReader r, fluid::WallVelocity& w) {
   r.finish();
 }
 
-void read_fluid(JsonReader r, fluid::FluidOptions& f) {
+/// `shares_default` is called after the physical keys and before alpha/beta: it may set their
+/// defaults from the resolved coupling (coupler::resolve_coupling).
+void read_fluid(JsonReader r, fluid::FluidOptions& f,
+                const std::function<void(fluid::FluidOptions&)>& shares_default) {
   r.number("h", f.h, Range::positive(kMaxLength), "cm",
            "velocity mesh size; lx/h and ly/h must be even integers (pressure mesh is 2h)");
   r.number("density", f.density, Range::positive(kMaxDensity), "g/cm^3", "fluid density rho_f");
@@ -39,10 +44,14 @@ void read_fluid(JsonReader r, fluid::FluidOptions& f) {
            "oldroyd-b: solvent share eta_s / eta of the viscosity (the seed does not state it)");
   r.choice("advection", f.advection, advection_choices(),
            "method of the advection sub-step (Eq. 29)");
+  shares_default(f);
   r.number("alpha", f.alpha, Range::closed(0.0, 1.0), "",
-           "share of the viscosity in the Stokes sub-step (Eq. 28); alpha + beta = 1");
+           "share of the viscosity in the Stokes sub-step (Eq. 28); alpha + beta = 1. Default 1 "
+           "in a scene with bodies on the traction coupling (the drag is then consistent), else "
+           "the seed's 1/2");
   r.number("beta", f.beta, Range::closed(0.0, 1.0), "",
-           "share of the viscosity in the advection sub-step (Eq. 29); alpha + beta = 1");
+           "share of the viscosity in the advection sub-step (Eq. 29); alpha + beta = 1. Default "
+           "0 on the traction coupling (its viscous solve does not see the pressure), else 1/2");
   r.number("solver_tol", f.solver_tol, Range::open_closed(0.0, 1e-2), "",
            "relative tolerance of the iterative fluid solvers");
   r.integer("max_iterations", f.max_iterations, 1, 100000,
@@ -262,12 +271,31 @@ void read_scene(JsonReader r, SceneConfig& c) {
   t.number("end", s.time.end, Range::any(1e9), "s", "end time (> start)");
   t.number("dt", s.time.dt, Range::positive(1e6), "s", "time step");
   t.finish();
+  JsonReader g = r.object("rigidity", "rigidity sub-step (Eq. 30): solver and coupling");
+  g.choice("solver", s.rigidity.solver, rigidity_choices(), "rigidity solver");
+  g.choice("coupling", s.rigidity.coupling, rigidity_coupling_choices(),
+           "how the rigidity step meets the viscous sub-steps (coupler/Scene.hpp; "
+           "docs/validation.md, viscous regime)");
+  g.number("tol", s.rigidity.tol, Range::open_closed(0.0, 1e-2), "", "relative tolerance");
+  g.integer("max_iter", s.rigidity.max_iter, 1, 1000000, "iteration cap");
+  g.finish();
+  const bool bodies = r.has("particles");
   if (r.has("fluid")) {
     s.fluid.emplace();
     s.fluid->lx = extent[0];
     s.fluid->ly = extent[1];
     s.fluid->gravity = gravity;
-    read_fluid(r.object("fluid", "the suspending fluid (absent: particles alone)"), *s.fluid);
+    read_fluid(r.object("fluid", "the suspending fluid (absent: particles alone)"), *s.fluid,
+               [&](fluid::FluidOptions& f) {
+                 coupler::SceneOptions probe;
+                 probe.time = s.time;
+                 probe.fluid = f;
+                 probe.rigidity = s.rigidity;
+                 if (bodies && coupler::resolve_coupling(probe) == "traction") {
+                   f.alpha = 1.0;
+                   f.beta = 0.0;
+                 }
+               });
   }
   if (r.has("particles")) {
     s.particles.emplace();
@@ -277,11 +305,6 @@ void read_scene(JsonReader r, SceneConfig& c) {
     read_particles(r.object("particles", "the rigid bodies (absent: pure fluid)"), *s.particles,
                    c.file, c.bodies_file);
   }
-  JsonReader g = r.object("rigidity", "rigidity sub-step solver (Eq. 30)");
-  g.choice("solver", s.rigidity.solver, rigidity_choices(), "rigidity solver");
-  g.number("tol", s.rigidity.tol, Range::open_closed(0.0, 1e-2), "", "relative tolerance");
-  g.integer("max_iter", s.rigidity.max_iter, 1, 1000000, "iteration cap");
-  g.finish();
   read_output(r.object("output", "what is written and how often"), c.output, s.fluid.has_value());
   r.finish();
 }

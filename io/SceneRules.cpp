@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "coupler/Scene.hpp"
 #include "fluid/MemoryEstimate.hpp"
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
@@ -155,6 +156,21 @@ void check_bodies(SceneConfig& c) {
                            " is below h/2 = " + fmt(0.5 * h) +
                            ": bodies may come closer than a cell before they repel "
                            "(Glowinski et al. 1999 use about h to 2h)");
+    // The coupling of Eq. 30 to the viscous sub-steps (coupler/Scene.hpp).
+    const auto& f = *c.scene.fluid;
+    const double v = coupler::viscous_number(c.scene);
+    const std::string coupling = coupler::resolve_coupling(c.scene);
+    if (coupling == "split" && v >= coupler::kViscousNumberForTraction)
+      c.warnings.push_back(
+          "/rigidity/coupling = split at nu dt / h^2 = " + fmt(v) +
+          " >= " + fmt(coupler::kViscousNumberForTraction) +
+          ": a body under a net force moves at a speed set by dt rather than by its drag "
+          "(docs/validation.md, viscous regime); the traction coupling is consistent");
+    if (coupling == "traction" && f.beta > 0.0)
+      c.warnings.push_back("/fluid/beta = " + fmt(f.beta) +
+                           " with the traction coupling: the viscous solve of Eq. 29 does not "
+                           "see the pressure, so the drag still depends on dt (alpha = 1, "
+                           "beta = 0 is consistent)");
   }
 }
 

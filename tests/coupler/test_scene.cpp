@@ -71,7 +71,9 @@ TEST(Scene, BuildsOnlyWhatTheSceneNeeds) {
   coupler::Scene both(s);
   bool rigidity = false, single = false;
   for (const auto& m : both.modules()) {
-    rigidity = rigidity || m == "rigidity: uzawa-cg";
+    rigidity =
+        rigidity ||
+        m.rfind("rigidity: uzawa-cg, split coupling (auto: nu dt / h^2 = 0.0256 < 1", 0) == 0;
     single = single || m.find("no neighbour search") != std::string::npos;
   }
   EXPECT_TRUE(rigidity);
