@@ -313,7 +313,7 @@ void Scene::step() {
         move_particles();  // X^n -> X^{n+1}, A_c^{n+1}
       }
       if (traction_) {
-        ScopedTimer t(timers_["rigidity_step"]);
+        ScopedTimer t(timers_["spread_traction"]);
         spread_traction(nodes_n);  // forces on the excess mass -> nodal load of Eqs. 28-29
       }
     }

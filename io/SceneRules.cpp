@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <string>
@@ -158,11 +159,13 @@ void check_bodies(SceneConfig& c) {
                            "(Glowinski et al. 1999 use about h to 2h)");
     // The coupling of Eq. 30 to the viscous sub-steps (coupler/Scene.hpp).
     const auto& f = *c.scene.fluid;
+    char v_text[32];
     const double v = coupler::viscous_number(c.scene);
+    std::snprintf(v_text, sizeof v_text, "%.4g", v);
     const std::string coupling = coupler::resolve_coupling(c.scene);
     if (coupling == "split" && v >= coupler::kViscousNumberForTraction)
       c.warnings.push_back(
-          "/rigidity/coupling = split at nu dt / h^2 = " + fmt(v) +
+          "/rigidity/coupling = split at nu dt / h^2 = " + std::string(v_text) +
           " >= " + fmt(coupler::kViscousNumberForTraction) +
           ": a body under a net force moves at a speed set by dt rather than by its drag "
           "(docs/validation.md, viscous regime); the traction coupling is consistent");

@@ -1,3 +1,6 @@
 add_executable(bench_dkt bench_dkt.cpp)
 target_link_libraries(bench_dkt PRIVATE dlm_coupler dlm_warnings)
 add_dependencies(bench bench_dkt)
+add_executable(bench_coupling bench_coupling.cpp)
+target_link_libraries(bench_coupling PRIVATE dlm_coupler dlm_warnings)
+add_dependencies(bench bench_coupling)

@@ -379,7 +379,7 @@ TEST(StudyConfigs, EveryShippedStudyIsValid) {
     }) << e.path();
     ++n;
   }
-  EXPECT_EQ(n, 4);
+  EXPECT_EQ(n, 5);
 }
 
 TEST(StudyKeys, DocsStudiesMdHoldsTheGeneratedKeyReference) {

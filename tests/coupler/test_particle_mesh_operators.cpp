@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "coupler/ParticleMeshOperators.hpp"
@@ -22,6 +24,28 @@ TEST(ParticleMeshOperators, MassMatrixIntegratesConstantsAndLinears) {
   EXPECT_NEAR(one.dot(w * x), 0.0, 1e-15);
   // int_P x^2 of the P1 interpolant converges to pi r^4 / 4
   EXPECT_NEAR(x.dot(w * x), std::numbers::pi * 1e-4 / 4, 2e-2 * std::numbers::pi * 1e-4 / 4);
+}
+
+TEST(ParticleMeshOperators, BoundaryMassMatrixIntegratesOverThePerimeter) {
+  // The traction coupling's boundary mass S: 1^T S 1 is the perimeter of the polygonal
+  // boundary (converging to 2 pi r), the boundary's first moment is 0 for the centred disk,
+  // and S lives on the boundary nodes only.
+  const auto mesh = dlm::particles::Disk(0.1).make_mesh(1.0 / 64);
+  const auto s = boundary_mass_matrix(mesh.nodes, mesh.triangles);
+  const Eigen::VectorXd one = Eigen::VectorXd::Ones(mesh.n_nodes());
+  double perimeter = 0.0, r_max = 0.0;
+  for (int i = 0; i < mesh.n_nodes(); ++i) r_max = std::max(r_max, mesh.nodes.col(i).norm());
+  int n_boundary = 0;
+  for (int i = 0; i < mesh.n_nodes(); ++i) {
+    const bool on_rim = mesh.nodes.col(i).norm() > r_max * (1 - 1e-9);
+    n_boundary += on_rim;
+    if (!on_rim) EXPECT_EQ(s.col(i).norm(), 0.0) << "interior node " << i;
+  }
+  perimeter = 2 * n_boundary * r_max * std::sin(std::numbers::pi / n_boundary);  // regular polygon
+  EXPECT_NEAR(one.dot(s * one), perimeter, 1e-14);
+  EXPECT_NEAR(perimeter, 2 * std::numbers::pi * 0.1, 1e-2 * 2 * std::numbers::pi * 0.1);
+  const Eigen::VectorXd x = mesh.nodes.row(0).transpose();
+  EXPECT_NEAR(one.dot(s * x), 0.0, 1e-15);
 }
 
 void expect_rigid_kernel(const dlm::particles::ParticleMesh& mesh, double theta) {

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "coupler/Scene.hpp"
 #include "fluid/FluidSolver.hpp"
@@ -220,6 +222,89 @@ TEST(Scene, OldroydBStressIsZeroInsideTheBodyAndAbsentForNewtonian) {
         deformed, std::abs(c[3 * n] - 1.0) + std::abs(c[3 * n + 1]) + std::abs(c[3 * n + 2] - 1.0));
   EXPECT_GT(deformed, 1e-4);
   EXPECT_LT(scene.max_rigidity_residual(), 1e-8);
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 12, the viscous regime: a disk (r = 0.1, rho_s = 1.1) on the centre line of a closed
+// 1 x 3 cm channel of eta = 10 (Re ~ 0.004, nu dt / h^2 = 230 at dt = 0.01, h = 1/48), whose
+// drag is Faxen's for a cylinder midway between plane walls (Happel & Brenner 1965):
+// F = 4 pi eta U / (ln(W/d) - 0.9157 + 1.7244 k^2 - 1.7302 k^4 + 2.4056 k^6 - 4.5913 k^8).
+double stokes_settling_speed(const std::string& coupling, double alpha, double dt, int n) {
+  coupler::SceneOptions s;
+  s.time = {0.0, 0.1, dt};
+  fluid::FluidOptions f;
+  f.lx = 1.0;
+  f.ly = 3.0;
+  f.h = 1.0 / n;
+  f.viscosity = 10.0;
+  f.alpha = alpha;
+  f.beta = 1.0 - alpha;
+  s.fluid = f;
+  particles::ParticleOptions p;
+  p.lx = 1.0;
+  p.ly = 3.0;
+  p.mesh_h = 1.5 / n;
+  p.collision.range = 1.5 / n;
+  particles::ParticleSpec b;
+  b.x = 0.5;
+  b.y = 1.5;
+  b.radius = 0.1;
+  b.density = 1.1;
+  p.bodies = {b};
+  s.particles = p;
+  s.rigidity.coupling = coupling;
+  coupler::Scene scene(s);
+  run(scene, static_cast<int>(std::lround(0.1 / dt)));
+  EXPECT_LT(scene.max_rigidity_residual(), 1e-9);
+  return -scene.particles().velocities()(1, 0);
+}
+
+double faxen_speed(double drho, double g, double a, double w, double eta) {
+  const double k = 2.0 * a / w;
+  const double den = std::log(w / (2.0 * a)) - 0.9157 + 1.7244 * std::pow(k, 2) -
+                     1.7302 * std::pow(k, 4) + 2.4056 * std::pow(k, 6) - 4.5913 * std::pow(k, 8);
+  return drho * g * a * a * den / (4.0 * eta);  // F = drho g pi a^2
+}
+
+TEST(Scene, TractionCouplingGivesTheStokesDragIndependentOfDt) {
+  // Traction coupling (alpha = 1): the speed converges to Faxen's at first order in h (the
+  // fictitious-domain boundary) and does not depend on dt; the seed's split step is set by the
+  // buoyancy impulse per step instead. Measured at 18faab2: -6.8 % at h = 1/48 (4.8 cells per
+  // radius), -3.2 % at 1/96, dt 0.01 vs 0.0025 within 0.06 %, split 50x too fast; the bounds
+  // below were set after measuring, with a margin of about 1.5x.
+  const double exact = faxen_speed(0.1, 981.0, 0.1, 1.0, 10.0);
+  const double coarse = stokes_settling_speed("traction", 1.0, 0.01, 48);
+  const double fine = stokes_settling_speed("traction", 1.0, 0.01, 96);
+  const double fine_dt = stokes_settling_speed("traction", 1.0, 0.0025, 96);
+  const double split = stokes_settling_speed("split", 0.5, 0.01, 48);
+  std::printf(
+      "Stokes settling: Faxen %.5f cm/s; traction h = 1/48 %.5f, 1/96 %.5f (dt 0.0025: "
+      "%.5f); split (seed) h = 1/48 %.5f\n",
+      exact, coarse, fine, fine_dt, split);
+  EXPECT_NEAR(fine / exact, 1.0, 0.05);
+  EXPECT_GT(std::abs(coarse / exact - 1.0), 1.6 * std::abs(fine / exact - 1.0));  // ~ first order
+  EXPECT_NEAR(fine_dt / fine, 1.0, 0.002);  // no dt dependence
+  EXPECT_GT(split / exact, 3.0);            // the seed's split step: the buoyancy impulse per step
+}
+
+TEST(Scene, AutoCouplingFollowsTheViscousNumber) {
+  auto s = channel(1.0 / 32, 1.0 / 24, 0.1);  // eta = 0.01: nu dt / h^2 = 0.1
+  std::string why;
+  EXPECT_NEAR(coupler::viscous_number(s), 0.01 * 0.01 * 32 * 32, 1e-12);
+  EXPECT_EQ(coupler::resolve_coupling(s, &why), "split");
+  EXPECT_NE(why.find("auto: nu dt / h^2 = 0.1024 < 1"), std::string::npos) << why;
+  s.fluid->viscosity = 1.0;  // 10.24
+  EXPECT_EQ(coupler::resolve_coupling(s), "traction");
+  s.fluid->rheology = "oldroyd-b";  // the implicit (solvent) viscosity counts: 0.5 x 10.24
+  EXPECT_NEAR(coupler::viscous_number(s), 0.5 * 10.24, 1e-12);
+  s.rigidity.coupling = "split";
+  EXPECT_EQ(coupler::resolve_coupling(s, &why), "split");
+  EXPECT_NE(why.find("chosen"), std::string::npos);
+  s.rigidity.coupling = "implicit";
+  EXPECT_THROW(coupler::resolve_coupling(s), std::invalid_argument);
 }
 
 }  // namespace

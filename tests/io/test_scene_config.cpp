@@ -41,6 +41,49 @@ TEST(SceneConfig, DefaultsAreFilledAndDrySceneHasNoFluid) {
   EXPECT_NE(c.resolved_json.find("\"substeps\": 10"), std::string::npos);
 }
 
+// A disk in a fluid of viscosity eta on a 1 x 1 box, h = 1/32, dt = 0.01: nu dt / h^2 = 10.24 eta.
+std::string coupled(double eta, const std::string& extra_fluid = "",
+                    const std::string& rigidity = "") {
+  return R"({"name": "t", "domain": {"lx": 1, "ly": 1}, "time": {"end": 1, "dt": 0.01},
+    "fluid": {"h": 0.03125, "viscosity": )" +
+         std::to_string(eta) + extra_fluid + R"(},
+    "particles": {"mesh_h": 0.046875, "list": [{"x": 0.5, "y": 0.5, "radius": 0.1}]})" +
+         rigidity + "}";
+}
+
+TEST(SceneConfig, CouplingAndViscositySharesFollowTheViscousRegime) {
+  // Viscous regime (nu dt / h^2 >= 1): auto takes the traction coupling, whose drag is
+  // consistent with all of the viscosity in Eq. 28, so alpha/beta default to 1/0.
+  const auto viscous = parse_scene(coupled(1.0), "t.json");
+  EXPECT_DOUBLE_EQ(viscous.scene.fluid->alpha, 1.0);
+  EXPECT_DOUBLE_EQ(viscous.scene.fluid->beta, 0.0);
+  EXPECT_NE(viscous.resolved_json.find("\"alpha\": 1.0"), std::string::npos);
+  EXPECT_TRUE(viscous.warnings.empty());
+  // Inertial regime: split, the seed's 1/2, 1/2.
+  const auto inertial = parse_scene(coupled(0.01), "t.json");
+  EXPECT_DOUBLE_EQ(inertial.scene.fluid->alpha, 0.5);
+  EXPECT_TRUE(inertial.warnings.empty());
+  // Given shares are kept; beta > 0 on the traction coupling is advice, not an error.
+  const auto given = parse_scene(coupled(1.0, R"(, "alpha": 0.5, "beta": 0.5)"), "t.json");
+  EXPECT_DOUBLE_EQ(given.scene.fluid->alpha, 0.5);
+  ASSERT_EQ(given.warnings.size(), 1u);
+  EXPECT_NE(given.warnings[0].find("/fluid/beta = 0.5 with the traction coupling"),
+            std::string::npos)
+      << given.warnings[0];
+  // The seed's split coupling in the viscous regime: kept, with the warning that says why not.
+  const auto split =
+      parse_scene(coupled(1.0, "", R"(, "rigidity": {"coupling": "split"})"), "t.json");
+  EXPECT_DOUBLE_EQ(split.scene.fluid->alpha, 0.5);
+  ASSERT_EQ(split.warnings.size(), 1u);
+  EXPECT_NE(split.warnings[0].find("/rigidity/coupling = split at nu dt / h^2 = 10.24 >= 1"),
+            std::string::npos)
+      << split.warnings[0];
+  // A pure fluid keeps the seed's shares whatever its viscosity.
+  const auto fluid = parse_scene(
+      R"({"domain": {"lx": 1, "ly": 1}, "fluid": {"h": 0.03125, "viscosity": 1}})", "t.json");
+  EXPECT_DOUBLE_EQ(fluid.scene.fluid->alpha, 0.5);
+}
+
 TEST(SceneConfig, ResolvedSceneReadsBackToTheSameScene) {
   const auto a = parse_scene(kDry, "t.json");
   const auto b = parse_scene(a.resolved_json, "t.json");
