@@ -96,11 +96,13 @@ const std::vector<RigiditySolverInfo>& rigidity_solvers() {
 
 const std::vector<RigiditySolverInfo>& rigidity_couplings() {
   static const std::vector<RigiditySolverInfo> list = {
-      {"auto", "traction where nu dt / h^2 >= 1 (the viscous regime), else split"},
+      {"auto",
+       "per body, a share 1 / (1 + (Ar / 200)^2) of traction by its Archimedes number Ar: "
+       "traction for creeping settling, split for inertial (coupler/Scene.hpp)"},
       {"traction",
        "the forces on the bodies' excess mass enter Eqs. 28-29 as a boundary traction "
-       "(drag consistent in the viscous limit; use with fluid.alpha = 1)"},
-      {"split", "the seed's Eqs. 28-30 as written (speeds depend on dt where nu dt / h^2 >> 1)"}};
+       "(drag consistent in the viscous limit, with fluid.alpha = 1)"},
+      {"split", "the seed's Eqs. 28-30 as written (in creeping flow speeds depend on dt)"}};
   return list;
 }
 

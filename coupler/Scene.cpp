@@ -1,7 +1,9 @@
 #include "coupler/Scene.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,6 +14,7 @@
 #include "particles/CollisionForces.hpp"
 #include "particles/CollisionModel.hpp"
 #include "particles/DryDynamics.hpp"
+#include "particles/MakeShape.hpp"
 #include "particles/ParticleIntegrator.hpp"
 #include "particles/ParticleSystem.hpp"
 
@@ -49,29 +52,48 @@ Eigen::Matrix2d rotation(double theta) {
 
 }  // namespace
 
-double viscous_number(const SceneOptions& o) {
-  if (!o.fluid) return 0.0;
+double archimedes_number(const SceneOptions& o, int k) {
   const fluid::FluidOptions& f = *o.fluid;
-  const double eta = fluid::make_rheology(f)->implicit_viscosity();
-  return eta / f.density * o.time.dt / (f.h * f.h);
+  const particles::ParticleSpec& b = o.particles->bodies.at(static_cast<std::size_t>(k));
+  const double d = 2.0 * std::sqrt(particles::make_shape(b)->area() / std::numbers::pi);
+  const double g = std::hypot(f.gravity[0], f.gravity[1]);
+  return std::abs(b.density - f.density) * f.density * g * d * d * d / (f.viscosity * f.viscosity);
 }
 
-std::string resolve_coupling(const SceneOptions& o, std::string* why) {
+std::vector<double> traction_shares(const SceneOptions& o) {
   const std::string& c = o.rigidity.coupling;
   if (c != "auto" && c != "traction" && c != "split")
     throw std::invalid_argument("unknown rigidity coupling '" + c +
                                 "'; valid: auto, traction, split");
-  const double v = viscous_number(o);
-  const std::string number = "nu dt / h^2 = " + fmt(v);
-  if (c != "auto") {
-    if (why) *why = "chosen; " + number;
-    return c;
+  std::vector<double> s;
+  if (!o.fluid || !o.particles) return s;
+  for (int k = 0; k < static_cast<int>(o.particles->bodies.size()); ++k) {
+    if (c == "auto") {
+      const double r = archimedes_number(o, k) / kArchimedesForTraction;
+      s.push_back(1.0 / (1.0 + r * r));
+    } else {
+      s.push_back(c == "traction" ? 1.0 : 0.0);
+    }
   }
-  const bool traction = v >= kViscousNumberForTraction;
-  if (why)
-    *why = "auto: " + number + (traction ? " >= " : " < ") + fmt(kViscousNumberForTraction) +
-           (traction ? ", viscous regime" : ", the split error is small");
-  return traction ? "traction" : "split";
+  return s;
+}
+
+std::string describe_coupling(const SceneOptions& o) {
+  const std::vector<double> s = traction_shares(o);
+  if (s.empty()) return o.rigidity.coupling + " coupling";
+  const auto [lo, hi] = std::minmax_element(s.begin(), s.end());
+  std::string line = o.rigidity.coupling + " coupling, traction share " + fmt(*lo) +
+                     (*hi > *lo ? " to " + fmt(*hi) : "");
+  if (o.rigidity.coupling == "auto") {
+    double ar_lo = archimedes_number(o, 0), ar_hi = ar_lo;
+    for (int k = 1; k < static_cast<int>(s.size()); ++k) {
+      ar_lo = std::min(ar_lo, archimedes_number(o, k));
+      ar_hi = std::max(ar_hi, archimedes_number(o, k));
+    }
+    line += " (Archimedes number " + fmt(ar_lo) + (ar_hi > ar_lo ? " to " + fmt(ar_hi) : "") +
+            "; 1 / (1 + (Ar / " + fmt(kArchimedesForTraction) + ")^2): 1 creeping, 0 inertial)";
+  }
+  return line;
 }
 
 std::vector<std::string> Scene::plan(const SceneOptions& o) {
@@ -106,11 +128,7 @@ std::vector<std::string> Scene::plan(const SceneOptions& o) {
                                      : " (no forces)"));
     m.push_back("integrator: " + o.particles->integrator.model +
                 (o.fluid ? "" : " (dry: gravity applied by the integrator)"));
-    if (o.fluid) {
-      std::string why;
-      const std::string coupling = resolve_coupling(o, &why);
-      m.push_back("rigidity: " + o.rigidity.solver + ", " + coupling + " coupling (" + why + ")");
-    }
+    if (o.fluid) m.push_back("rigidity: " + o.rigidity.solver + ", " + describe_coupling(o));
   }
   for (const auto& l : left_out) m.push_back("not built: " + l);
   return m;
@@ -127,7 +145,8 @@ Scene::Scene(const SceneOptions& o) : options_(o), time_(o.time.start), modules_
                                                                      particles_->n_bodies() > 1);
     integrator_ = particles::make_particle_integrator(o.particles->integrator);
     rigidity_ = make_rigidity_solver(o.rigidity);
-    traction_ = resolve_coupling(o) == "traction";
+    traction_share_ = traction_shares(o);
+    traction_ = *std::max_element(traction_share_.begin(), traction_share_.end()) > 0.0;
     if (traction_)
       for (int k = 0; k < particles_->n_bodies(); ++k)
         boundary_mass_.push_back(
@@ -424,7 +443,7 @@ Eigen::VectorXd Scene::excess_traction(int k, const Eigen::Matrix2Xd& nodes) con
   Eigen::MatrixXd sr(2 * n, 3);
   sr.topRows(n) = s * r.topRows(n);
   sr.bottomRows(n) = s * r.bottomRows(n);
-  return sr * (r.transpose() * sr).ldlt().solve(net);
+  return sr * (r.transpose() * sr).ldlt().solve(traction_share_[k] * net);
 }
 
 void Scene::spread_traction(const std::vector<Eigen::Matrix2Xd>& nodes_n) {

@@ -15,28 +15,28 @@
 /// A scene without particles runs steps 3-4; one without fluid runs the particles alone
 /// (particles::DryDynamics: gravity, walls, collisions).
 ///
-/// How Eq. 30 meets the viscous sub-steps (rigidity.coupling):
-///   - "split", the seed: Eqs. 28-29 treat the bodies as fluid and Eq. 30 alone applies the
-///     forces on the bodies' excess mass. Each step Eq. 30 gives a body the impulse of its
-///     buoyant weight and the next viscous sub-steps, which do not know the body is rigid,
-///     spread that momentum into the fluid. Where the viscous number nu dt / h^2 is not small
-///     the speed of a settling body is then set by dt, not by its drag: it tends to
-///     (rho_s - rho_f) |g| dt / rho_f above the drag-limited one (docs/validation.md, viscous
-///     regime; 15x too fast for a Stokes-regime disk at dt = 0.01).
-///   - "traction": the known forces on each body's excess mass (buoyant weight (rho_s - rho_f)
-///     V g and the collision force and torque of Eq. 27), which at steady state the fluid's
-///     drag balances, enter Eqs. 28-29 as a uniform traction on the body's boundary (the
-///     traction of a rigid disk in Stokes flow is nearly uniform), spread at X^n where u^n
-///     carries the body, each viscous sub-step taking the share of its viscosity; Eq. 30 then
-///     applies the rest (excess inertia, convective term, the multiplier). The impulse of a
-///     step is unchanged, and a steady Stokes flow around a rigid body is a fixed point of the
-///     split step when all of the viscosity is in Eq. 28 (alpha = 1, beta = 0: the viscous
-///     solve of Eq. 29 does not see the pressure), so the drag no longer depends on dt.
-///     Nothing is lagged and nothing is stored; the cost is one spread per body and step.
-///     Applied to the light fluid in P(t^n), the weight of a heavy body moving several cells
-///     per step in an inertial flow pushes the fluid ahead of it, so:
-///   - "auto" takes "traction" where nu dt / h^2 >= 1 (nu = implicit viscosity / rho_f) and
-///     "split" below, where the split error is small (resolve_coupling).
+/// How Eq. 30 meets the viscous sub-steps (rigidity.coupling; docs/validation.md, viscous
+/// regime). Per body, a share s in [0, 1] of the known forces on its excess mass (buoyant
+/// weight (rho_s - rho_f) V g, the collision force and torque of Eq. 27) enters Eqs. 28-29 as a
+/// uniform traction on the body's boundary (the traction of a rigid disk in Stokes flow is
+/// nearly uniform), spread at X^n where u^n carries the body, each viscous sub-step taking the
+/// share of its viscosity; Eq. 30 then applies the rest (1 - s of them, the excess inertia,
+/// the convective term, the multiplier). The impulse of a step is unchanged.
+///   - "split" (s = 0), the seed: Eqs. 28-29 treat the bodies as fluid. Each step Eq. 30 gives
+///     a body its buoyancy impulse and the next viscous sub-steps, which do not know the body
+///     is rigid, spread that momentum into the fluid: where the settling is creeping, a body's
+///     speed tends to (rho_s - rho_f) |g| dt / rho_f above the drag-limited one (15x too fast
+///     for a Stokes-regime disk at dt = 0.01).
+///   - "traction" (s = 1): a steady Stokes flow around a rigid body is then a fixed point of the
+///     step when all of the viscosity is in Eq. 28 (alpha = 1, beta = 0; the viscous solve of
+///     Eq. 29 does not see the pressure), so the drag does not depend on dt. In an inertial
+///     settling the impulse on the light fluid of P(t^n) pushes fluid ahead of the body: an
+///     O(dt) error of the opposite sign (-7 % at DKT Case A's Re ~ 10, dt = 0.01).
+///   - "auto": s = 1 / (1 + (Ar / Ar_c)^2) by the body's Archimedes number
+///     Ar = |rho_s - rho_f| rho_f |g| d^3 / eta^2 (d the equivalent diameter, eta the fluid's
+///     viscosity), Ar_c = 200 where the two errors are equal (measured): s -> 1 for creeping
+///     settling, -> 0 for inertial settling, a blend between whose errors partly cancel.
+/// Nothing is lagged or stored; the cost is one spread per body and step.
 
 #include <map>
 #include <memory>
@@ -84,14 +84,16 @@ struct SubstepTime {
   long calls = 0;
 };
 
-/// nu dt / h^2 of a scene with a fluid (nu = implicit viscosity / rho_f): how far, in mesh
-/// cells squared, the viscous sub-steps spread momentum in one step. 0 without a fluid.
-double viscous_number(const SceneOptions& options);
-/// The viscous number at and above which "auto" takes the traction coupling.
-inline constexpr double kViscousNumberForTraction = 1.0;
-/// rigidity.coupling with "auto" resolved ("traction" or "split"); `why` (if given) receives a
-/// one-line reason. Throws std::invalid_argument for an unknown name.
-std::string resolve_coupling(const SceneOptions& options, std::string* why = nullptr);
+/// Archimedes number |rho_s - rho_f| rho_f |g| d^3 / eta^2 of body `body` of a scene with fluid
+/// and particles (d = 2 sqrt(area / pi)): the buoyant weight over the viscous force scale.
+double archimedes_number(const SceneOptions& options, int body);
+/// Ar_c of the auto coupling (measured crossover, docs/validation.md).
+inline constexpr double kArchimedesForTraction = 200.0;
+/// Each body's traction share s (above) for the scene's rigidity.coupling; empty without a
+/// fluid or bodies. Throws std::invalid_argument for an unknown coupling name.
+std::vector<double> traction_shares(const SceneOptions& options);
+/// One line on the coupling for `dlmfd check` and run.json: the shares and why.
+std::string describe_coupling(const SceneOptions& options);
 
 class Scene {
  public:
@@ -150,8 +152,9 @@ class Scene {
   void stokes_step();                // Eq. 28
   void advection_step();             // Eq. 29
   void rigidity_step();              // Eq. 30
-  /// Traction coupling: per body the uniform boundary traction of the known forces on its
-  /// excess mass at the particle-mesh nodes `nodes` (world frame, component-blocked, dyn/cm).
+  /// Traction coupling: per body its share of the known forces on its excess mass as a uniform
+  /// boundary traction at the particle-mesh nodes `nodes` (world frame, component-blocked,
+  /// dyn/cm).
   Eigen::VectorXd excess_traction(int k, const Eigen::Matrix2Xd& nodes) const;
   /// Traction coupling: the tractions at X^n (nodes_n) as the fluid's nodal load.
   void spread_traction(const std::vector<Eigen::Matrix2Xd>& nodes_n);
@@ -187,8 +190,9 @@ class Scene {
   bool first_step_ = true;
   Eigen::Matrix2Xd collision_acc_;  ///< A_c^{n+1} (Eq. 27)
   Eigen::VectorXd collision_ang_acc_;
-  Eigen::VectorXd ux_old_, uy_old_;  ///< u^n, kept for Eq. 30
-  bool traction_ = false;            ///< the traction coupling (resolve_coupling)
+  Eigen::VectorXd ux_old_, uy_old_;     ///< u^n, kept for Eq. 30
+  std::vector<double> traction_share_;  ///< per body (traction_shares); all 0: none spread
+  bool traction_ = false;               ///< some share > 0
   /// Traction coupling: each body's boundary mass matrix (rotation-invariant, built once).
   std::vector<Eigen::SparseMatrix<double>> boundary_mass_;
   double max_rigidity_residual_ = 0.0;

@@ -6,7 +6,6 @@
 #include <functional>
 #include <sstream>
 
-#include "coupler/Scene.hpp"
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
 #include "io/ModelCatalog.hpp"
@@ -28,8 +27,7 @@ void read_wall(JsonReader r, fluid::WallVelocity& w) {
   r.finish();
 }
 
-/// `shares_default` is called after the physical keys and before alpha/beta: it may set their
-/// defaults from the resolved coupling (coupler::resolve_coupling).
+/// `shares_default` is called before alpha/beta: it may set their defaults (from the coupling).
 void read_fluid(JsonReader r, fluid::FluidOptions& f,
                 const std::function<void(fluid::FluidOptions&)>& shares_default) {
   r.number("h", f.h, Range::positive(kMaxLength), "cm",
@@ -47,11 +45,11 @@ void read_fluid(JsonReader r, fluid::FluidOptions& f,
   shares_default(f);
   r.number("alpha", f.alpha, Range::closed(0.0, 1.0), "",
            "share of the viscosity in the Stokes sub-step (Eq. 28); alpha + beta = 1. Default 1 "
-           "in a scene with bodies on the traction coupling (the drag is then consistent), else "
-           "the seed's 1/2");
+           "in a scene with bodies whose rigidity.coupling is not split (the traction's drag is "
+           "then consistent), else the seed's 1/2");
   r.number("beta", f.beta, Range::closed(0.0, 1.0), "",
            "share of the viscosity in the advection sub-step (Eq. 29); alpha + beta = 1. Default "
-           "0 on the traction coupling (its viscous solve does not see the pressure), else 1/2");
+           "0 where alpha defaults to 1 (its viscous solve does not see the pressure), else 1/2");
   r.number("solver_tol", f.solver_tol, Range::open_closed(0.0, 1e-2), "",
            "relative tolerance of the iterative fluid solvers");
   r.integer("max_iterations", f.max_iterations, 1, 100000,
@@ -287,11 +285,7 @@ void read_scene(JsonReader r, SceneConfig& c) {
     s.fluid->gravity = gravity;
     read_fluid(r.object("fluid", "the suspending fluid (absent: particles alone)"), *s.fluid,
                [&](fluid::FluidOptions& f) {
-                 coupler::SceneOptions probe;
-                 probe.time = s.time;
-                 probe.fluid = f;
-                 probe.rigidity = s.rigidity;
-                 if (bodies && coupler::resolve_coupling(probe) == "traction") {
+                 if (bodies && s.rigidity.coupling != "split") {  // coupler/Scene.hpp
                    f.alpha = 1.0;
                    f.beta = 0.0;
                  }

@@ -159,17 +159,22 @@ void check_bodies(SceneConfig& c) {
                            "(Glowinski et al. 1999 use about h to 2h)");
     // The coupling of Eq. 30 to the viscous sub-steps (coupler/Scene.hpp).
     const auto& f = *c.scene.fluid;
-    char v_text[32];
-    const double v = coupler::viscous_number(c.scene);
-    std::snprintf(v_text, sizeof v_text, "%.4g", v);
-    const std::string coupling = coupler::resolve_coupling(c.scene);
-    if (coupling == "split" && v >= coupler::kViscousNumberForTraction)
-      c.warnings.push_back(
-          "/rigidity/coupling = split at nu dt / h^2 = " + std::string(v_text) +
-          " >= " + fmt(coupler::kViscousNumberForTraction) +
-          ": a body under a net force moves at a speed set by dt rather than by its drag "
-          "(docs/validation.md, viscous regime); the traction coupling is consistent");
-    if (coupling == "traction" && f.beta > 0.0)
+    const std::vector<double> share = coupler::traction_shares(c.scene);
+    for (std::size_t k = 0; k < share.size(); ++k) {
+      const double ar = coupler::archimedes_number(c.scene, static_cast<int>(k));
+      if (share[k] == 0.0 && ar < coupler::kArchimedesForTraction) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.3g", ar);
+        c.warnings.push_back(
+            "/rigidity/coupling = split with body " + std::to_string(k) + " (" + body_path(c, k) +
+            ") settling at Archimedes number " + text + " < " +
+            fmt(coupler::kArchimedesForTraction) +
+            ": its speed depends on dt rather than on its drag where the flow is creeping "
+            "(docs/validation.md, viscous regime); the auto or traction coupling is consistent");
+        break;
+      }
+    }
+    if (!share.empty() && *std::max_element(share.begin(), share.end()) > 0.5 && f.beta > 0.0)
       c.warnings.push_back("/fluid/beta = " + fmt(f.beta) +
                            " with the traction coupling: the viscous solve of Eq. 29 does not "
                            "see the pressure, so the drag still depends on dt (alpha = 1, "

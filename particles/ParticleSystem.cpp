@@ -1,8 +1,7 @@
 #include "particles/ParticleSystem.hpp"
 
 #include "particles/ContactGeometry.hpp"
-#include "particles/Disk.hpp"
-#include "particles/Ellipse.hpp"
+#include "particles/MakeShape.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -38,20 +37,15 @@ ParticleSystem::ParticleSystem(const ParticleOptions& options) : options_(option
     for (double v : {b.x, b.y, b.theta, b.u, b.v, b.omega, b.density}) {
       if (!std::isfinite(v)) throw std::invalid_argument(key(i, "*") + ": non-finite value");
     }
-    std::tuple<int, double, double> mesh_key;
+    if (b.shape != "disk" && b.shape != "ellipse")
+      throw std::invalid_argument(key(i, "shape") + " = \"" + b.shape +
+                                  "\": valid shapes are \"disk\", \"ellipse\"");
+    const std::tuple<int, double, double> mesh_key =
+        b.shape == "disk" ? std::tuple<int, double, double>{0, b.radius, 0.0}
+                          : std::tuple<int, double, double>{1, b.semi_major, b.semi_minor};
     try {
-      if (b.shape == "disk") {
-        shapes_.push_back(std::make_unique<Disk>(b.radius));
-        mesh_key = {0, b.radius, 0.0};
-      } else if (b.shape == "ellipse") {
-        shapes_.push_back(std::make_unique<Ellipse>(b.semi_major, b.semi_minor));
-        mesh_key = {1, b.semi_major, b.semi_minor};
-      } else {
-        throw std::invalid_argument(key(i, "shape") + " = \"" + b.shape +
-                                    "\": valid shapes are \"disk\", \"ellipse\"");
-      }
+      shapes_.push_back(make_shape(b));
     } catch (const std::invalid_argument& e) {
-      if (b.shape != "disk" && b.shape != "ellipse") throw;
       throw std::invalid_argument(key(i, b.shape == "disk" ? "radius" : "semi_major") + ": " +
                                   e.what());
     }

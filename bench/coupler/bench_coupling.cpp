@@ -2,9 +2,9 @@
 // seed's split coupling (alpha = beta = 1/2) on two scenes, run alternately A B A B so that a
 // shared machine's load falls on both alike:
 //   - DKT Case A (seed Section 4: 2 x 8 cm, h = 1/96, h_p = 1/64, dt = 0.01, two disks
-//     r = 0.1, rho_s = 1.01, eta = 0.01; nu dt / h^2 = 0.92, where auto keeps split),
+//     r = 0.1, rho_s = 1.01, eta = 0.01; Archimedes number 785, auto share 0.06),
 //   - the Stokes case (configs/stokes_settling.json: 2 x 6 cm, one disk r = 0.2, rho_s = 1.1,
-//     eta = 10; nu dt / h^2 = 922, where auto takes traction).
+//     eta = 10; Archimedes number 0.063, auto share 1).
 // Prints ms per step and per sub-step for each, and the traction / split ratio (goal <= 1.5).
 //
 // usage: bench_coupling [n_steps = 30] [rounds = 2]
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
               std::getenv("OMP_NUM_THREADS") ? std::getenv("OMP_NUM_THREADS") : "default");
   for (const auto& [name, options] :
        {std::pair{"DKT Case A", dkt()}, std::pair{"Stokes case", stokes()}}) {
-    std::printf("\n%s (nu dt / h^2 = %.3g)\n", name, coupler::viscous_number(options));
+    std::printf("\n%s (Archimedes number %.3g)\n", name, coupler::archimedes_number(options, 0));
     std::printf("%-8s %-9s %9s %8s  %s\n", "round", "coupling", "ms/step", "Uzawa",
                 "ms/step by sub-step");
     double sum[2] = {0.0, 0.0};

@@ -306,21 +306,21 @@ TEST(Configs, CheckListsWhatARunBuildsAndLeavesOut) {
   EXPECT_NE(viscoelastic.output.find("conformation tensor (3 per node)"), std::string::npos);
   EXPECT_NE(viscoelastic.output.find("rigidity: uzawa-cg"), std::string::npos);
   EXPECT_EQ(viscoelastic.output.find("not built"), std::string::npos) << viscoelastic.output;
-  // The coupling of the rigidity step, and why (coupler/Scene.hpp): auto takes traction in the
-  // viscous regime; the seed's cases keep its split step by name.
+  // The coupling of the rigidity step, and why (coupler/Scene.hpp): auto takes traction for
+  // creeping settling; the seed's cases keep its split step by name.
   const Result stokes = run("check " + dir + "stokes_settling.json");
-  EXPECT_NE(stokes.output.find("rigidity: uzawa-cg, traction coupling (auto: nu dt / h^2 = 921.6 "
-                               ">= 1, viscous regime)"),
+  EXPECT_NE(stokes.output.find("rigidity: uzawa-cg, auto coupling, traction share 1 (Archimedes "
+                               "number 0.062784;"),
             std::string::npos)
       << stokes.output;
   EXPECT_NE(stokes.output.find("\"alpha\": 1.0"), std::string::npos);
   EXPECT_EQ(stokes.output.find("warning"), std::string::npos) << stokes.output;
   const Result seed = run("check " + dir + "dkt_case_a.json");
-  EXPECT_NE(seed.output.find("rigidity: uzawa-cg, split coupling (chosen; nu dt / h^2 = 0.9216)"),
+  EXPECT_NE(seed.output.find("rigidity: uzawa-cg, split coupling, traction share 0"),
             std::string::npos)
       << seed.output;
   const Result forced = run("check " + dir + "stokes_settling.json --set rigidity.coupling=split");
-  EXPECT_NE(forced.output.find("warning: /rigidity/coupling = split at nu dt / h^2 = 921.6"),
+  EXPECT_NE(forced.output.find("warning: /rigidity/coupling = split with body 0"),
             std::string::npos)
       << forced.output;
   const Result single = run("check " + dir + "single_disk_settling.json");

@@ -75,7 +75,9 @@ TEST(Scene, BuildsOnlyWhatTheSceneNeeds) {
   for (const auto& m : both.modules()) {
     rigidity =
         rigidity ||
-        m.rfind("rigidity: uzawa-cg, split coupling (auto: nu dt / h^2 = 0.0256 < 1", 0) == 0;
+        m.rfind(
+            "rigidity: uzawa-cg, auto coupling, traction share 0.0609839 (Archimedes number 784.8",
+            0) == 0;
     single = single || m.find("no neighbour search") != std::string::npos;
   }
   EXPECT_TRUE(rigidity);
@@ -290,21 +292,29 @@ TEST(Scene, TractionCouplingGivesTheStokesDragIndependentOfDt) {
   EXPECT_GT(split / exact, 3.0);            // the seed's split step: the buoyancy impulse per step
 }
 
-TEST(Scene, AutoCouplingFollowsTheViscousNumber) {
-  auto s = channel(1.0 / 32, 1.0 / 24, 0.1);  // eta = 0.01: nu dt / h^2 = 0.1
-  std::string why;
-  EXPECT_NEAR(coupler::viscous_number(s), 0.01 * 0.01 * 32 * 32, 1e-12);
-  EXPECT_EQ(coupler::resolve_coupling(s, &why), "split");
-  EXPECT_NE(why.find("auto: nu dt / h^2 = 0.1024 < 1"), std::string::npos) << why;
-  s.fluid->viscosity = 1.0;  // 10.24
-  EXPECT_EQ(coupler::resolve_coupling(s), "traction");
-  s.fluid->rheology = "oldroyd-b";  // the implicit (solvent) viscosity counts: 0.5 x 10.24
-  EXPECT_NEAR(coupler::viscous_number(s), 0.5 * 10.24, 1e-12);
+TEST(Scene, AutoCouplingSharesFollowTheArchimedesNumber) {
+  // Ar = |rho_s - rho_f| rho_f |g| d^3 / eta^2: DKT's disk (d = 0.2, rho_s = 1.01, eta = 0.01)
+  // has Ar = 784.8, the auto share 1 / (1 + (Ar/200)^2) = 0.0610; at eta = 1 (Ar = 0.0785) the
+  // share is 1 - 1.5e-7.
+  auto s = channel(1.0 / 32, 1.0 / 24, 0.1);
+  EXPECT_NEAR(coupler::archimedes_number(s, 0), 0.01 * 981 * 0.008 / 1e-4, 1e-9);
+  auto share = coupler::traction_shares(s);
+  ASSERT_EQ(share.size(), 1u);
+  EXPECT_NEAR(share[0], 1.0 / (1.0 + std::pow(784.8 / 200.0, 2)), 1e-12);
+  EXPECT_NE(coupler::describe_coupling(s).find(
+                "auto coupling, traction share 0.0609839 (Archimedes number 784.8;"),
+            std::string::npos)
+      << coupler::describe_coupling(s);
+  s.fluid->viscosity = 1.0;
+  EXPECT_GT(coupler::traction_shares(s)[0], 1.0 - 1e-6);
+  s.particles->bodies[0].density = s.fluid->density;  // neutrally buoyant: Ar = 0
+  EXPECT_EQ(coupler::traction_shares(s)[0], 1.0);
   s.rigidity.coupling = "split";
-  EXPECT_EQ(coupler::resolve_coupling(s, &why), "split");
-  EXPECT_NE(why.find("chosen"), std::string::npos);
+  EXPECT_EQ(coupler::traction_shares(s)[0], 0.0);
+  s.rigidity.coupling = "traction";
+  EXPECT_EQ(coupler::traction_shares(s)[0], 1.0);
   s.rigidity.coupling = "implicit";
-  EXPECT_THROW(coupler::resolve_coupling(s), std::invalid_argument);
+  EXPECT_THROW(coupler::traction_shares(s), std::invalid_argument);
 }
 
 }  // namespace

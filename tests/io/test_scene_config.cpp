@@ -41,7 +41,7 @@ TEST(SceneConfig, DefaultsAreFilledAndDrySceneHasNoFluid) {
   EXPECT_NE(c.resolved_json.find("\"substeps\": 10"), std::string::npos);
 }
 
-// A disk in a fluid of viscosity eta on a 1 x 1 box, h = 1/32, dt = 0.01: nu dt / h^2 = 10.24 eta.
+// A disk (r = 0.1, rho_s = 1.01) in a fluid of viscosity eta on a 1 x 1 box, h = 1/32.
 std::string coupled(double eta, const std::string& extra_fluid = "",
                     const std::string& rigidity = "") {
   return R"({"name": "t", "domain": {"lx": 1, "ly": 1}, "time": {"end": 1, "dt": 0.01},
@@ -51,34 +51,36 @@ std::string coupled(double eta, const std::string& extra_fluid = "",
          rigidity + "}";
 }
 
-TEST(SceneConfig, CouplingAndViscositySharesFollowTheViscousRegime) {
-  // Viscous regime (nu dt / h^2 >= 1): auto takes the traction coupling, whose drag is
-  // consistent with all of the viscosity in Eq. 28, so alpha/beta default to 1/0.
-  const auto viscous = parse_scene(coupled(1.0), "t.json");
+TEST(SceneConfig, CouplingDecidesTheViscosityShares) {
+  // Any coupling but split puts all of the viscosity in Eq. 28 by default (alpha = 1, beta = 0:
+  // the traction coupling's drag is consistent only then; coupler/Scene.hpp).
+  const auto viscous = parse_scene(coupled(1.0), "t.json");  // Ar = 0.0785: creeping
   EXPECT_DOUBLE_EQ(viscous.scene.fluid->alpha, 1.0);
   EXPECT_DOUBLE_EQ(viscous.scene.fluid->beta, 0.0);
   EXPECT_NE(viscous.resolved_json.find("\"alpha\": 1.0"), std::string::npos);
   EXPECT_TRUE(viscous.warnings.empty());
-  // Inertial regime: split, the seed's 1/2, 1/2.
-  const auto inertial = parse_scene(coupled(0.01), "t.json");
-  EXPECT_DOUBLE_EQ(inertial.scene.fluid->alpha, 0.5);
+  const auto inertial = parse_scene(coupled(0.01), "t.json");  // Ar = 785
+  EXPECT_DOUBLE_EQ(inertial.scene.fluid->alpha, 1.0);
   EXPECT_TRUE(inertial.warnings.empty());
-  // Given shares are kept; beta > 0 on the traction coupling is advice, not an error.
+  // Given shares are kept; beta > 0 where the traction dominates is advice, not an error.
   const auto given = parse_scene(coupled(1.0, R"(, "alpha": 0.5, "beta": 0.5)"), "t.json");
   EXPECT_DOUBLE_EQ(given.scene.fluid->alpha, 0.5);
   ASSERT_EQ(given.warnings.size(), 1u);
   EXPECT_NE(given.warnings[0].find("/fluid/beta = 0.5 with the traction coupling"),
             std::string::npos)
       << given.warnings[0];
-  // The seed's split coupling in the viscous regime: kept, with the warning that says why not.
-  const auto split =
-      parse_scene(coupled(1.0, "", R"(, "rigidity": {"coupling": "split"})"), "t.json");
-  EXPECT_DOUBLE_EQ(split.scene.fluid->alpha, 0.5);
-  ASSERT_EQ(split.warnings.size(), 1u);
-  EXPECT_NE(split.warnings[0].find("/rigidity/coupling = split at nu dt / h^2 = 10.24 >= 1"),
+  // The seed's split coupling keeps the seed's shares; for creeping settling it is kept with
+  // the warning that says why not; for inertial settling it is fine.
+  const std::string split = R"(, "rigidity": {"coupling": "split"})";
+  const auto creeping = parse_scene(coupled(1.0, "", split), "t.json");
+  EXPECT_DOUBLE_EQ(creeping.scene.fluid->alpha, 0.5);
+  ASSERT_EQ(creeping.warnings.size(), 1u);
+  EXPECT_NE(creeping.warnings[0].find("/rigidity/coupling = split with body 0 (/particles/list/0) "
+                                      "settling at Archimedes number 0.0785 < 200"),
             std::string::npos)
-      << split.warnings[0];
-  // A pure fluid keeps the seed's shares whatever its viscosity.
+      << creeping.warnings[0];
+  EXPECT_TRUE(parse_scene(coupled(0.01, "", split), "t.json").warnings.empty());
+  // A pure fluid keeps the seed's shares.
   const auto fluid = parse_scene(
       R"({"domain": {"lx": 1, "ly": 1}, "fluid": {"h": 0.03125, "viscosity": 1}})", "t.json");
   EXPECT_DOUBLE_EQ(fluid.scene.fluid->alpha, 0.5);
