@@ -70,7 +70,8 @@ std::vector<double> traction_shares(const SceneOptions& o) {
   for (int k = 0; k < static_cast<int>(o.particles->bodies.size()); ++k) {
     if (c == "auto") {
       const double r = archimedes_number(o, k) / kArchimedesForTraction;
-      s.push_back(1.0 / (1.0 + r * r));
+      const double share = 1.0 / (1.0 + r * r);
+      s.push_back(share < kNegligibleTractionShare ? 0.0 : share);
     } else {
       s.push_back(c == "traction" ? 1.0 : 0.0);
     }

@@ -32,7 +32,7 @@
 ///     Eq. 29 does not see the pressure), so the drag does not depend on dt. In an inertial
 ///     settling the impulse on the light fluid of P(t^n) pushes fluid ahead of the body: an
 ///     O(dt) error of the opposite sign (-7 % at DKT Case A's Re ~ 10, dt = 0.01).
-///   - "auto": s = 1 / (1 + (Ar / Ar_c)^2) by the body's Archimedes number
+///   - "auto": s = 1 / (1 + (Ar / Ar_c)^2) (0 below 1e-3) by the body's Archimedes number
 ///     Ar = |rho_s - rho_f| rho_f |g| d^3 / eta^2 (d the equivalent diameter, eta the fluid's
 ///     viscosity), Ar_c = 200 where the two errors are equal (measured): s -> 1 for creeping
 ///     settling, -> 0 for inertial settling, a blend between whose errors partly cancel.
@@ -89,6 +89,9 @@ struct SubstepTime {
 double archimedes_number(const SceneOptions& options, int body);
 /// Ar_c of the auto coupling (measured crossover, docs/validation.md).
 inline constexpr double kArchimedesForTraction = 200.0;
+/// Auto shares below this are 0 (Ar > 31.6 Ar_c = 6.3e3): no traction is spread
+/// for bodies that settle inertially, whose step is then the seed's exactly.
+inline constexpr double kNegligibleTractionShare = 1e-3;
 /// Each body's traction share s (above) for the scene's rigidity.coupling; empty without a
 /// fluid or bodies. Throws std::invalid_argument for an unknown coupling name.
 std::vector<double> traction_shares(const SceneOptions& options);

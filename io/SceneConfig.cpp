@@ -1,11 +1,13 @@
 #include "io/SceneConfig.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
 
+#include "coupler/Scene.hpp"
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
 #include "io/ModelCatalog.hpp"
@@ -45,8 +47,8 @@ void read_fluid(JsonReader r, fluid::FluidOptions& f,
   shares_default(f);
   r.number("alpha", f.alpha, Range::closed(0.0, 1.0), "",
            "share of the viscosity in the Stokes sub-step (Eq. 28); alpha + beta = 1. Default 1 "
-           "in a scene with bodies whose rigidity.coupling is not split (the traction's drag is "
-           "then consistent), else the seed's 1/2");
+           "in a scene with a body whose traction share is >= 1/2 (rigidity.coupling; the "
+           "traction's drag is consistent only then), else the seed's 1/2");
   r.number("beta", f.beta, Range::closed(0.0, 1.0), "",
            "share of the viscosity in the advection sub-step (Eq. 29); alpha + beta = 1. Default "
            "0 where alpha defaults to 1 (its viscous solve does not see the pressure), else 1/2");
@@ -277,20 +279,6 @@ void read_scene(JsonReader r, SceneConfig& c) {
   g.number("tol", s.rigidity.tol, Range::open_closed(0.0, 1e-2), "", "relative tolerance");
   g.integer("max_iter", s.rigidity.max_iter, 1, 1000000, "iteration cap");
   g.finish();
-  const bool bodies = r.has("particles");
-  if (r.has("fluid")) {
-    s.fluid.emplace();
-    s.fluid->lx = extent[0];
-    s.fluid->ly = extent[1];
-    s.fluid->gravity = gravity;
-    read_fluid(r.object("fluid", "the suspending fluid (absent: particles alone)"), *s.fluid,
-               [&](fluid::FluidOptions& f) {
-                 if (bodies && s.rigidity.coupling != "split") {  // coupler/Scene.hpp
-                   f.alpha = 1.0;
-                   f.beta = 0.0;
-                 }
-               });
-  }
   if (r.has("particles")) {
     s.particles.emplace();
     s.particles->lx = extent[0];
@@ -298,6 +286,27 @@ void read_scene(JsonReader r, SceneConfig& c) {
     s.particles->gravity = gravity;
     read_particles(r.object("particles", "the rigid bodies (absent: pure fluid)"), *s.particles,
                    c.file, c.bodies_file);
+  }
+  if (r.has("fluid")) {
+    s.fluid.emplace();
+    s.fluid->lx = extent[0];
+    s.fluid->ly = extent[1];
+    s.fluid->gravity = gravity;
+    read_fluid(r.object("fluid", "the suspending fluid (absent: particles alone)"), *s.fluid,
+               [&](fluid::FluidOptions& f) {
+                 // All of the viscosity in Eq. 28 where the traction coupling carries a body
+                 // (share >= 1/2, coupler/Scene.hpp); the seed's 1/2, 1/2 otherwise.
+                 if (!s.particles) return;
+                 coupler::SceneOptions probe;
+                 probe.fluid = f;
+                 probe.particles = s.particles;
+                 probe.rigidity = s.rigidity;
+                 const std::vector<double> share = coupler::traction_shares(probe);
+                 if (!share.empty() && *std::max_element(share.begin(), share.end()) >= 0.5) {
+                   f.alpha = 1.0;
+                   f.beta = 0.0;
+                 }
+               });
   }
   read_output(r.object("output", "what is written and how often"), c.output, s.fluid.has_value());
   r.finish();

@@ -162,7 +162,7 @@ void check_bodies(SceneConfig& c) {
     const std::vector<double> share = coupler::traction_shares(c.scene);
     for (std::size_t k = 0; k < share.size(); ++k) {
       const double ar = coupler::archimedes_number(c.scene, static_cast<int>(k));
-      if (share[k] == 0.0 && ar < coupler::kArchimedesForTraction) {
+      if (share[k] == 0.0 && ar > 0.0 && ar < coupler::kArchimedesForTraction) {
         char text[32];
         std::snprintf(text, sizeof text, "%.3g", ar);
         c.warnings.push_back(

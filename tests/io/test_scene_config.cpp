@@ -52,15 +52,19 @@ std::string coupled(double eta, const std::string& extra_fluid = "",
 }
 
 TEST(SceneConfig, CouplingDecidesTheViscosityShares) {
-  // Any coupling but split puts all of the viscosity in Eq. 28 by default (alpha = 1, beta = 0:
-  // the traction coupling's drag is consistent only then; coupler/Scene.hpp).
+  // Where the traction coupling carries a body (share >= 1/2) all of the viscosity goes into
+  // Eq. 28 by default (alpha = 1, beta = 0: the traction's drag is consistent only then;
+  // coupler/Scene.hpp); elsewhere the seed's 1/2, 1/2.
   const auto viscous = parse_scene(coupled(1.0), "t.json");  // Ar = 0.0785: creeping
   EXPECT_DOUBLE_EQ(viscous.scene.fluid->alpha, 1.0);
   EXPECT_DOUBLE_EQ(viscous.scene.fluid->beta, 0.0);
   EXPECT_NE(viscous.resolved_json.find("\"alpha\": 1.0"), std::string::npos);
   EXPECT_TRUE(viscous.warnings.empty());
-  const auto inertial = parse_scene(coupled(0.01), "t.json");  // Ar = 785
-  EXPECT_DOUBLE_EQ(inertial.scene.fluid->alpha, 1.0);
+  const auto inertial = parse_scene(coupled(0.01), "t.json");  // Ar = 785: share 0.061
+  EXPECT_DOUBLE_EQ(inertial.scene.fluid->alpha, 0.5);
+  const auto forced =
+      parse_scene(coupled(0.01, "", R"(, "rigidity": {"coupling": "traction"})"), "t.json");
+  EXPECT_DOUBLE_EQ(forced.scene.fluid->alpha, 1.0);
   EXPECT_TRUE(inertial.warnings.empty());
   // Given shares are kept; beta > 0 where the traction dominates is advice, not an error.
   const auto given = parse_scene(coupled(1.0, R"(, "alpha": 0.5, "beta": 0.5)"), "t.json");
