@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Drafting-kissing-tumbling metrics of a two-particle dlmfd run (particles.csv), as a
 Markdown table row. Definitions (docs/validation.md):
-  kissing time   first local minimum of the surface gap (the end of drafting), and that gap
+  kissing time   first local minimum of the surface gap (the end of drafting) once the gap has
+                 closed to half its initial value (so that round-off while the pair starts
+                 from rest is not taken for one), and that gap
   tumbling time  first time the line of centres passes horizontal (90 deg from vertical)
   peak speed     largest |v| of either particle
   terminal speed mean |v| of each particle over the last 0.5 s
@@ -33,7 +35,8 @@ def main():
         p, q = by[t][0], by[t][1]
         dx, dy = float(p["x"]) - float(q["x"]), float(p["y"]) - float(q["y"])
         gaps.append(math.hypot(dx, dy) - 2 * a.radius)
-        if kiss is None and len(gaps) >= 3 and gaps[-2] < gaps[-3] and gaps[-2] <= gaps[-1]:
+        if (kiss is None and len(gaps) >= 3 and gaps[-2] < gaps[-3] and gaps[-2] <= gaps[-1]
+                and gaps[-2] < 0.5 * gaps[0]):
             kiss, kiss_gap = times[len(gaps) - 2], gaps[-2]
         if tumble is None and abs(math.degrees(math.atan2(dx, dy))) >= 90.0:
             tumble = t
