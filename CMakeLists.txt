@@ -44,6 +44,7 @@ if(NOT DLMFD_GIT_DESCRIBE)
   set(DLMFD_GIT_DESCRIBE "unknown")
 endif()
 
+add_subdirectory(core)
 add_subdirectory(fluid)
 add_subdirectory(particles)
 add_subdirectory(coupler)

@@ -15,7 +15,7 @@ function(dlm_add_tests)
                                   ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()
 
-foreach(module fluid particles coupler io cli stability)
+foreach(module core fluid particles coupler io cli stability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,0 +1,180 @@
+#pragma once
+/// \file Parameters.hpp
+/// JSON-free declarations of a model's own parameters and the values a scene gives them.
+///
+/// A model (collision law, integrator, rheology, solver, body shape) declares each parameter
+/// once, beside its code: key, type, unit, default, allowed range and meaning (ParameterSpec).
+/// The scene reader (io/) walks these declarations to validate the input, to fill defaults
+/// into the resolved scene and to generate docs/config.md; the model reads the values back from
+/// a Parameters bag. Nothing here knows JSON.
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace dlm::core {
+
+/// A parameter value: number, integer, boolean, text (or a choice's name) or a list of numbers.
+using ParameterValue = std::variant<double, long, bool, std::string, std::vector<double>>;
+
+/// One declared parameter.
+struct ParameterSpec {
+  enum class Type { number, integer, boolean, text, choice, number_list };
+  std::string key;
+  Type type = Type::number;
+  std::string unit;  ///< CGS unit ("cm", "g/(cm s)"; "" dimensionless)
+  ParameterValue default_value = 0.0;
+  /// number, integer and each list entry: the allowed interval.
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  std::size_t min_size = 0;  ///< number_list: fewest entries
+  /// choice: the admissible names with one-line meanings.
+  std::vector<std::pair<std::string, std::string>> choices;
+  std::string doc;  ///< meaning, one sentence
+
+  /// True if `x` lies in [lo, hi] with the open ends excluded.
+  bool in_range(double x) const {
+    return std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+  }
+};
+
+/// Declaration helpers (the spec list of a model reads like its documentation).
+inline ParameterSpec number(std::string key, double def, double lo, double hi, std::string unit,
+                            std::string doc, bool lo_open = false, bool hi_open = false) {
+  ParameterSpec s;
+  s.key = std::move(key);
+  s.type = ParameterSpec::Type::number;
+  s.default_value = def;
+  s.lo = lo;
+  s.hi = hi;
+  s.lo_open = lo_open;
+  s.hi_open = hi_open;
+  s.unit = std::move(unit);
+  s.doc = std::move(doc);
+  return s;
+}
+/// A number > lo (open lower end).
+inline ParameterSpec positive(std::string key, double def, double hi, std::string unit,
+                              std::string doc) {
+  return number(std::move(key), def, 0.0, hi, std::move(unit), std::move(doc), true, false);
+}
+inline ParameterSpec integer(std::string key, long def, long lo, long hi, std::string doc) {
+  ParameterSpec s;
+  s.key = std::move(key);
+  s.type = ParameterSpec::Type::integer;
+  s.default_value = def;
+  s.lo = static_cast<double>(lo);
+  s.hi = static_cast<double>(hi);
+  s.doc = std::move(doc);
+  return s;
+}
+inline ParameterSpec boolean(std::string key, bool def, std::string doc) {
+  ParameterSpec s;
+  s.key = std::move(key);
+  s.type = ParameterSpec::Type::boolean;
+  s.default_value = def;
+  s.doc = std::move(doc);
+  return s;
+}
+inline ParameterSpec choice(std::string key, std::string def,
+                            std::vector<std::pair<std::string, std::string>> choices,
+                            std::string doc) {
+  ParameterSpec s;
+  s.key = std::move(key);
+  s.type = ParameterSpec::Type::choice;
+  s.default_value = std::move(def);
+  s.choices = std::move(choices);
+  s.doc = std::move(doc);
+  return s;
+}
+/// A list of at least `min_size` numbers, each in [lo, hi].
+inline ParameterSpec number_list(std::string key, std::size_t min_size, double lo, double hi,
+                                 std::string unit, std::string doc) {
+  ParameterSpec s;
+  s.key = std::move(key);
+  s.type = ParameterSpec::Type::number_list;
+  s.default_value = std::vector<double>{};
+  s.min_size = min_size;
+  s.lo = lo;
+  s.hi = hi;
+  s.unit = std::move(unit);
+  s.doc = std::move(doc);
+  return s;
+}
+
+/// The values of one model's parameters, by key. A model reads them with the typed getters,
+/// which throw std::invalid_argument naming the key if it is missing or of another type (a
+/// programming error: the reader fills every declared key, with its default if absent).
+class Parameters {
+ public:
+  Parameters() = default;
+
+  /// Sets (or replaces) a value. An int is stored as long, a C string as std::string.
+  template <class T>
+  Parameters& set(const std::string& key, T&& value) {
+    using V = std::decay_t<T>;
+    if constexpr (std::is_same_v<V, int>)
+      values_[key] = static_cast<long>(value);
+    else if constexpr (std::is_same_v<V, const char*> || std::is_same_v<V, char*>)
+      values_[key] = std::string(value);
+    else
+      values_[key] = ParameterValue(std::forward<T>(value));
+    return *this;
+  }
+  bool has(const std::string& key) const { return values_.count(key) != 0; }
+
+  double number(const std::string& key) const {
+    const auto& v = at(key);
+    if (const auto* d = std::get_if<double>(&v)) return *d;
+    if (const auto* i = std::get_if<long>(&v)) return static_cast<double>(*i);
+    throw std::invalid_argument("parameter '" + key + "' is not a number");
+  }
+  long integer(const std::string& key) const { return get<long>(key, "an integer"); }
+  bool boolean(const std::string& key) const { return get<bool>(key, "a boolean"); }
+  const std::string& text(const std::string& key) const { return get<std::string>(key, "a text"); }
+  const std::vector<double>& list(const std::string& key) const {
+    return get<std::vector<double>>(key, "a list of numbers");
+  }
+  const std::map<std::string, ParameterValue>& values() const { return values_; }
+
+  /// The declared defaults of `specs`, overridden by the values of `given` that are declared.
+  static Parameters with_defaults(const std::vector<ParameterSpec>& specs,
+                                  const Parameters& given = {}) {
+    Parameters p;
+    for (const auto& s : specs) p.set(s.key, given.has(s.key) ? given.at(s.key) : s.default_value);
+    return p;
+  }
+
+  bool operator==(const Parameters& other) const { return values_ == other.values_; }
+
+ private:
+  const ParameterValue& at(const std::string& key) const {
+    const auto it = values_.find(key);
+    if (it == values_.end()) throw std::invalid_argument("parameter '" + key + "' is not set");
+    return it->second;
+  }
+  template <class T>
+  const T& get(const std::string& key, const char* what) const {
+    const auto* v = std::get_if<T>(&at(key));
+    if (!v) throw std::invalid_argument("parameter '" + key + "' is not " + what);
+    return *v;
+  }
+
+  std::map<std::string, ParameterValue> values_;
+};
+
+/// A model chosen by name with its parameter values (e.g. a scene's `particles.collision`).
+struct ModelChoice {
+  std::string name;
+  Parameters parameters;
+};
+
+}  // namespace dlm::core
