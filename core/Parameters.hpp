@@ -171,6 +171,56 @@ class Parameters {
   std::map<std::string, ParameterValue> values_;
 };
 
+/// Checks `given` against `specs`: every key declared, of the declared type (an integer is a
+/// valid number), numbers within range, a choice among its names, a list long enough with each
+/// entry in range. Throws std::invalid_argument "<prefix><key> ..." naming the rule broken.
+inline void validate(const std::vector<ParameterSpec>& specs, const Parameters& given,
+                     const std::string& prefix) {
+  using Type = ParameterSpec::Type;
+  for (const auto& [key, value] : given.values()) {
+    const ParameterSpec* spec = nullptr;
+    for (const auto& s : specs)
+      if (s.key == key) spec = &s;
+    const std::string name = prefix + key;
+    if (!spec) throw std::invalid_argument(name + " is not a parameter of this model");
+    auto bad = [&](const std::string& rule) { throw std::invalid_argument(name + " " + rule); };
+    switch (spec->type) {
+      case Type::number:
+      case Type::integer: {
+        const bool integral = std::holds_alternative<long>(value);
+        if (!integral && (spec->type == Type::integer || !std::holds_alternative<double>(value)))
+          bad(spec->type == Type::integer ? "must be an integer" : "must be a number");
+        const double x =
+            integral ? static_cast<double>(std::get<long>(value)) : std::get<double>(value);
+        if (!spec->in_range(x)) bad("is out of its allowed range");
+        break;
+      }
+      case Type::boolean:
+        if (!std::holds_alternative<bool>(value)) bad("must be true or false");
+        break;
+      case Type::text:
+        if (!std::holds_alternative<std::string>(value)) bad("must be a text");
+        break;
+      case Type::choice: {
+        const auto* t = std::get_if<std::string>(&value);
+        bool ok = false;
+        for (const auto& c : spec->choices) ok = ok || (t && c.first == *t);
+        if (!ok) bad("is not one of its choices");
+        break;
+      }
+      case Type::number_list: {
+        const auto* v = std::get_if<std::vector<double>>(&value);
+        if (!v) bad("must be a list of numbers");
+        if (v->size() < spec->min_size)
+          bad("needs at least " + std::to_string(spec->min_size) + " numbers");
+        for (double x : *v)
+          if (!spec->in_range(x)) bad("has an entry out of its allowed range");
+        break;
+      }
+    }
+  }
+}
+
 /// A model chosen by name with its parameter values (e.g. a scene's `particles.collision`).
 struct ModelChoice {
   std::string name;

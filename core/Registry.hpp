@@ -64,10 +64,14 @@ class Registry {
     for (const auto& e : entries_) out += (out.empty() ? "\"" : ", \"") + e.name + "\"";
     return out;
   }
-  /// Builds `name` from `given` (missing keys take their declared defaults).
+  /// Builds `name` from `given` (missing keys take their declared defaults). Keys that only
+  /// other entries declare are ignored (as the scene reader does, with a warning there). Throws
+  /// std::invalid_argument for an unknown name, a key no entry declares, or a given value that
+  /// breaks its declaration.
   std::unique_ptr<Interface> make(const std::string& name, const Parameters& given,
                                   Args... args) const {
     const Entry& e = at(name);
+    validate(e.parameters, declared_here(e, given), key_prefix());
     return e.make(Parameters::with_defaults(e.parameters, given), std::forward<Args>(args)...);
   }
   std::unique_ptr<Interface> make(const ModelChoice& choice, Args... args) const {
@@ -75,6 +79,28 @@ class Registry {
   }
 
  private:
+  /// The values of `given` that `e` declares; throws for a key that no entry declares.
+  Parameters declared_here(const Entry& e, const Parameters& given) const {
+    Parameters out;
+    for (const auto& [k, v] : given.values()) {
+      const auto declares = [&](const Entry& x) {
+        for (const auto& s : x.parameters)
+          if (s.key == k) return true;
+        return false;
+      };
+      bool anywhere = false;
+      for (const auto& x : entries_) anywhere = anywhere || declares(x);
+      if (!anywhere)
+        throw std::invalid_argument(key_prefix() + k + " is not a parameter of any " + what_);
+      if (declares(e)) out.set(k, v);
+    }
+    return out;
+  }
+  /// "particles.collision." for the key "particles.collision.model": where the values live.
+  std::string key_prefix() const {
+    const auto dot = key_.rfind('.');
+    return dot == std::string::npos ? std::string() : key_.substr(0, dot + 1);
+  }
   std::string what_;
   std::string key_;
   std::vector<Entry> entries_;

@@ -57,4 +57,13 @@ void DirectRigiditySolver::solve_cluster(const RigidityProblem& p, RigidityResul
   res.iterations = 1;
 }
 
+RigiditySolverRegistry::Entry direct_rigidity_solver_entry() {
+  return {"direct",
+          "exact: sparse Cholesky of Pi D^-1 Pi^T and a 3x3 system per body",
+          {},
+          [](const core::Parameters&, const RigidityOptions& o) {
+            return std::make_unique<DirectRigiditySolver>(o);
+          }};
+}
+
 }  // namespace dlm::coupler

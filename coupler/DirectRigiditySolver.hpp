@@ -15,4 +15,7 @@ class DirectRigiditySolver final : public RigiditySolver {
   void solve_cluster(const RigidityProblem& problem, RigidityResult& result) const final;
 };
 
+/// Registry entry "direct".
+RigiditySolverRegistry::Entry direct_rigidity_solver_entry();
+
 }  // namespace dlm::coupler

@@ -87,15 +87,15 @@ double RigiditySolver::measure(const RigidityProblem& p, const Eigen::VectorXd& 
   return residual;
 }
 
-const std::vector<RigiditySolverInfo>& rigidity_solvers() {
-  static const std::vector<RigiditySolverInfo> list = {
-      {"uzawa-cg", "Uzawa conjugate gradient on the multiplier (seed Section 3)"},
-      {"direct", "exact: sparse Cholesky of Pi D^-1 Pi^T and a 3x3 system per body"}};
-  return list;
+const RigiditySolverRegistry& rigidity_solver_registry() {
+  static const RigiditySolverRegistry registry(
+      "rigidity solver", "rigidity.solver",
+      {uzawa_cg_rigidity_solver_entry(), direct_rigidity_solver_entry()});
+  return registry;
 }
 
-const std::vector<RigiditySolverInfo>& rigidity_couplings() {
-  static const std::vector<RigiditySolverInfo> list = {
+const std::vector<CouplingInfo>& rigidity_couplings() {
+  static const std::vector<CouplingInfo> list = {
       {"auto",
        "per body, a share 1 / (1 + (Ar / 200)^2) of traction by its Archimedes number Ar: "
        "traction for creeping settling, split for inertial (coupler/Scene.hpp)"},
@@ -107,11 +107,7 @@ const std::vector<RigiditySolverInfo>& rigidity_couplings() {
 }
 
 std::unique_ptr<RigiditySolver> make_rigidity_solver(const RigidityOptions& options) {
-  if (options.solver == "uzawa-cg") return std::make_unique<UzawaCgRigiditySolver>(options);
-  if (options.solver == "direct") return std::make_unique<DirectRigiditySolver>(options);
-  std::string names;
-  for (const auto& s : rigidity_solvers()) names += std::string(names.empty() ? "" : ", ") + s.name;
-  throw std::invalid_argument("unknown rigidity solver '" + options.solver + "'; valid: " + names);
+  return rigidity_solver_registry().make(options.solver, {}, options);
 }
 
 }  // namespace dlm::coupler

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/Registry.hpp"
 #include "coupler/RigidityProblem.hpp"
 #include "coupler/SceneOptions.hpp"
 
@@ -41,16 +42,21 @@ class RigiditySolver {
   RigidityOptions options_;
 };
 
-struct RigiditySolverInfo {
+/// Solvers are built from the rigidity options (tolerance, iteration cap).
+using RigiditySolverRegistry = core::Registry<RigiditySolver, core::NoInfo, const RigidityOptions&>;
+/// Every rigidity solver, in registry order.
+const RigiditySolverRegistry& rigidity_solver_registry();
+/// The solver options.solver names; throws std::invalid_argument listing the valid names for an
+/// unknown one.
+std::unique_ptr<RigiditySolver> make_rigidity_solver(const RigidityOptions& options);
+
+/// A mode of the Scene with its one-line meaning.
+struct CouplingInfo {
   const char* name;
   const char* description;
 };
-/// Every rigidity solver, with a one-line description.
-const std::vector<RigiditySolverInfo>& rigidity_solvers();
-/// Throws std::invalid_argument listing the valid names for an unknown one.
-std::unique_ptr<RigiditySolver> make_rigidity_solver(const RigidityOptions& options);
 /// Every coupling of the rigidity step to the viscous sub-steps (rigidity.coupling, Scene.hpp).
-const std::vector<RigiditySolverInfo>& rigidity_couplings();
+const std::vector<CouplingInfo>& rigidity_couplings();
 
 /// Failure of the rigidity step (no convergence, singular system): exit code 3.
 class CouplingFailure : public std::runtime_error {

@@ -109,25 +109,31 @@ std::vector<std::string> Scene::plan(const SceneOptions& o) {
   if (o.fluid) {
     const fluid::FluidOptions& f = *o.fluid;
     const long nx = std::lround(f.lx / f.h), ny = std::lround(f.ly / f.h);
-    m.push_back("fluid: " + f.rheology + ", advection " + f.advection + ", " + std::to_string(nx) +
-                " x " + std::to_string(ny) + " cells of h = " + fmt(f.h) + ", pressure mesh 2h");
-    const bool polymer = fluid::make_rheology(f)->n_state_values() > 0;
+    const auto& rheology = fluid::rheology_registry().at(f.rheology.name).info;
+    m.push_back("fluid: " + f.rheology.name + ", advection " + f.advection + ", " +
+                std::to_string(nx) + " x " + std::to_string(ny) + " cells of h = " + fmt(f.h) +
+                ", pressure mesh 2h");
+    const bool polymer = !rheology.field.empty();
     m.push_back(std::string("fluid fields: velocity (2 per node), pressure (2h mesh)") +
-                (polymer ? ", conformation tensor (3 per node)" : ""));
+                (polymer ? ", " + rheology.field_label + " (" +
+                               std::to_string(rheology.field_components) + " per node)"
+                         : ""));
     if (polymer && o.particles)
       m.push_back("polymer stress: zero inside the bodies (solid indicator per step)");
-    if (!polymer) left_out.push_back("polymer stress and conformation field (" + f.rheology + ")");
+    if (!polymer)
+      left_out.push_back("polymer stress and conformation field (" + f.rheology.name + ")");
   } else if (o.particles) {
     left_out.push_back("fluid, projection, rigidity step (dry particles)");
   }
   if (o.particles) {
-    const auto model = particles::make_collision_model(o.particles->collision);
+    const auto& collision = o.particles->collision.name;
+    const bool forces = particles::collision_registry().at(collision).info.has_forces;
     const bool several = o.particles->bodies.size() > 1;
-    m.push_back("collision: " + model->name() +
-                (model->has_forces() ? (several ? " (cell-list neighbour search and walls)"
-                                                : " (one body: walls only, no neighbour search)")
-                                     : " (no forces)"));
-    m.push_back("integrator: " + o.particles->integrator.model +
+    m.push_back("collision: " + collision +
+                (forces ? (several ? " (cell-list neighbour search and walls)"
+                                   : " (one body: walls only, no neighbour search)")
+                        : " (no forces)"));
+    m.push_back("integrator: " + o.particles->integrator.model.name +
                 (o.fluid ? "" : " (dry: gravity applied by the integrator)"));
     if (o.fluid) m.push_back("rigidity: " + o.rigidity.solver + ", " + describe_coupling(o));
   }

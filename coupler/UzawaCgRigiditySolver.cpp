@@ -172,4 +172,13 @@ void UzawaCgRigiditySolver::solve_cluster(const RigidityProblem& p, RigidityResu
   res.iterations = it;
 }
 
+RigiditySolverRegistry::Entry uzawa_cg_rigidity_solver_entry() {
+  return {"uzawa-cg",
+          "Uzawa conjugate gradient on the multiplier (seed Section 3)",
+          {},
+          [](const core::Parameters&, const RigidityOptions& o) {
+            return std::make_unique<UzawaCgRigiditySolver>(o);
+          }};
+}
+
 }  // namespace dlm::coupler

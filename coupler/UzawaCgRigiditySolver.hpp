@@ -24,4 +24,7 @@ class UzawaCgRigiditySolver final : public RigiditySolver {
   void solve_cluster(const RigidityProblem& problem, RigidityResult& result) const final;
 };
 
+/// Registry entry "uzawa-cg".
+RigiditySolverRegistry::Entry uzawa_cg_rigidity_solver_entry();
+
 }  // namespace dlm::coupler

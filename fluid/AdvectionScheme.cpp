@@ -17,28 +17,17 @@ void AdvectionScheme::transport(const Eigen::VectorXd& ux, const Eigen::VectorXd
   do_transport(ux, uy, dt, out_x, out_y);
 }
 
-std::vector<std::pair<std::string, std::string>> advection_registry() {
-  return {{"characteristics",
-           "backward characteristics, RK2 feet, clipped quadratic interpolation on the 2h macro "
-           "element (default)"},
-          {"characteristics-p1",
-           "backward characteristics, RK2 feet, linear interpolation (monotone, more diffusive)"}};
+const AdvectionRegistry& advection_registry() {
+  static const AdvectionRegistry registry(
+      "advection scheme", "fluid.advection",
+      {characteristics_advection_entry(), characteristics_p1_advection_entry()});
+  return registry;
 }
 
 std::unique_ptr<AdvectionScheme> make_advection_scheme(const std::string& name,
                                                        const StructuredMesh& mesh,
                                                        const StructuredMesh& pressure_mesh) {
-  using I = CharacteristicsAdvection::Interpolation;
-  if (name == "characteristics") {
-    return std::make_unique<CharacteristicsAdvection>(mesh, pressure_mesh, I::quadratic_macro);
-  }
-  if (name == "characteristics-p1") {
-    return std::make_unique<CharacteristicsAdvection>(mesh, pressure_mesh, I::linear);
-  }
-  std::string valid;
-  for (const auto& [n, d] : advection_registry()) valid += (valid.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("fluid.advection: unknown method \"" + name +
-                              "\"; valid methods: " + valid);
+  return advection_registry().make(name, {}, mesh, pressure_mesh);
 }
 
 }  // namespace dlm::fluid

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "core/Registry.hpp"
 #include "fluid/StructuredMesh.hpp"
 
 namespace dlm::fluid {
@@ -35,8 +36,12 @@ class AdvectionScheme {
   const StructuredMesh& mesh_;
 };
 
-/// {name, one-line description} of every scheme.
-std::vector<std::pair<std::string, std::string>> advection_registry();
+/// Schemes are built on (velocity mesh, pressure mesh); the meshes must outlive them.
+using AdvectionRegistry =
+    core::Registry<AdvectionScheme, core::NoInfo, const StructuredMesh&, const StructuredMesh&>;
+
+/// Every scheme, in registry order.
+const AdvectionRegistry& advection_registry();
 
 /// The scheme called `name` on (velocity mesh, pressure mesh); the meshes must outlive it.
 /// Throws std::invalid_argument for an unknown name, listing the valid ones.

@@ -81,4 +81,25 @@ void CharacteristicsAdvection::do_transport(const Eigen::VectorXd& ux, const Eig
   }
 }
 
+AdvectionRegistry::Entry characteristics_advection_entry() {
+  return {"characteristics",
+          "backward characteristics, RK2 feet, clipped quadratic interpolation on the 2h macro "
+          "element (default)",
+          {},
+          [](const core::Parameters&, const StructuredMesh& mesh, const StructuredMesh& pmesh) {
+            return std::make_unique<CharacteristicsAdvection>(
+                mesh, pmesh, CharacteristicsAdvection::Interpolation::quadratic_macro);
+          }};
+}
+
+AdvectionRegistry::Entry characteristics_p1_advection_entry() {
+  return {"characteristics-p1",
+          "backward characteristics, RK2 feet, linear interpolation (monotone, more diffusive)",
+          {},
+          [](const core::Parameters&, const StructuredMesh& mesh, const StructuredMesh& pmesh) {
+            return std::make_unique<CharacteristicsAdvection>(
+                mesh, pmesh, CharacteristicsAdvection::Interpolation::linear);
+          }};
+}
+
 }  // namespace dlm::fluid

@@ -39,4 +39,9 @@ class CharacteristicsAdvection final : public AdvectionScheme {
   Interpolation interpolation_;
 };
 
+/// Registry entries "characteristics" (quadratic macro-element interpolation, the default) and
+/// "characteristics-p1" (linear interpolation).
+AdvectionRegistry::Entry characteristics_advection_entry();
+AdvectionRegistry::Entry characteristics_p1_advection_entry();
+
 }  // namespace dlm::fluid

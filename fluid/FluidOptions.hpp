@@ -7,6 +7,8 @@
 #include <array>
 #include <string>
 
+#include "core/Parameters.hpp"
+
 namespace dlm::fluid {
 
 /// Prescribed Dirichlet velocity on one side of the rectangle (u_Gamma of Eq. 4), in cm/s.
@@ -29,13 +31,9 @@ struct FluidOptions {
   double viscosity = 0.01;                     ///< eta (total), g/(cm s)
   std::array<double, 2> gravity{0.0, -981.0};  ///< g, cm/s^2
   std::array<WallVelocity, 4> walls{};         ///< bottom, right, top, left (see Side)
-  std::string rheology = "newtonian";          ///< Rheology model name (fluid/Rheology.hpp)
-  /// oldroyd-b only: polymer relaxation time lambda_r, s (seed's value 3 s).
-  double relaxation_time = 3.0;
-  /// oldroyd-b only: beta_r = eta_s / eta in (0, 1], [1]; eta_s = beta_r eta is the solvent
-  /// (implicit) viscosity, eta_p = (1 - beta_r) eta the polymer one. The seed does not state
-  /// it; 0.5 is this code's default.
-  double viscosity_ratio = 0.5;
+  /// Rheology model and its own parameters (fluid/Rheology.hpp registry; e.g. oldroyd-b's
+  /// relaxation_time and viscosity_ratio).
+  core::ModelChoice rheology{"newtonian", {}};
   std::string advection = "characteristics";  ///< advection sub-step method (Eq. 29)
   double alpha = 0.5;        ///< viscosity share of the Stokes sub-step, Eq. 28 (seed: 1/2)
   double beta = 0.5;         ///< viscosity share of the advection sub-step, Eq. 29 (seed: 1/2)

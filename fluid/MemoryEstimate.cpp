@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fluid/OldroydBRheology.hpp"
+#include "fluid/Rheology.hpp"
 #include "fluid/StructuredMesh.hpp"
 
 namespace dlm::fluid {
@@ -33,10 +33,9 @@ std::size_t estimate_memory_bytes(const FluidOptions& options) {
   // Everything else (matrices, assembly triplets at their transient peak, fields, the pressure
   // factor): measured ~870 bytes per velocity node (ru_maxrss of bench_fluid: 49, 207, 488 MB
   // at h = 1/48, 1/96, 1/144). 20 % margin on top, plus 4 MB of fixed overhead.
-  // The rheology's fields: none for newtonian; the conformation tensor and its update for
-  // oldroyd-b (OldroydBRheology::bytes_per_node).
+  // The rheology's fields (RheologyInfo::bytes_per_node: none for newtonian).
   const double rheology_bytes =
-      options.rheology == "oldroyd-b" ? n_v * OldroydBRheology::bytes_per_node() : 0.0;
+      n_v * static_cast<double>(rheology_registry().at(options.rheology.name).info.bytes_per_node);
   const double bytes = 1.2 * (4.0e6 + 900.0 * n_v + factor_bytes + rheology_bytes);
   (void)pressure;
   return static_cast<std::size_t>(bytes);

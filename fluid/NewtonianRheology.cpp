@@ -12,4 +12,14 @@ NewtonianRheology::NewtonianRheology(double eta) : eta_(eta) {
   }
 }
 
+RheologyRegistry::Entry newtonian_rheology_entry() {
+  return {"newtonian",
+          "constant viscosity eta, tau = 2 eta D[u] (no stress field)",
+          {},
+          [](const core::Parameters&, const FluidOptions& o) {
+            return std::make_unique<NewtonianRheology>(o.viscosity);
+          },
+          {}};
+}
+
 }  // namespace dlm::fluid

@@ -18,4 +18,7 @@ class NewtonianRheology final : public Rheology {
   double eta_;
 };
 
+/// Registry entry "newtonian" (no parameters: eta is fluid.viscosity).
+RheologyRegistry::Entry newtonian_rheology_entry();
+
 }  // namespace dlm::fluid

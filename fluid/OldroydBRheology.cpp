@@ -1,5 +1,7 @@
 #include "fluid/OldroydBRheology.hpp"
 
+#include "fluid/StructuredMesh.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -225,6 +227,24 @@ void OldroydBRheology::advance(const RheologyContext& ctx) {
     next[3 * node + 2] = c[2];
   }
   c_.swap(next);
+}
+
+RheologyRegistry::Entry oldroyd_b_rheology_entry() {
+  return {"oldroyd-b",
+          "Oldroyd-B: solvent beta_r eta + polymer stress (eta_p/lambda_r)(C - I), C SPD (UCM law)",
+          {core::positive("relaxation_time", 3.0, 1e6, "s",
+                          "polymer relaxation time lambda_r (seed Section 4: 3 s)"),
+           core::number("viscosity_ratio", 0.5, 0.0, 1.0, "",
+                        "solvent share eta_s / eta of the viscosity (the seed does not state it)",
+                        true)},
+          [](const core::Parameters& p, const FluidOptions& o) {
+            const StructuredMesh mesh(o.lx, o.ly, o.h);
+            return std::make_unique<OldroydBRheology>(o.viscosity, p.number("relaxation_time"),
+                                                      p.number("viscosity_ratio"), mesh.n_nodes());
+          },
+          {"conformation", "conformation tensor", 3,
+           "polymer conformation tensor (Cxx, Cxy, Cyy) at the velocity nodes",
+           OldroydBRheology::bytes_per_node()}};
 }
 
 }  // namespace dlm::fluid

@@ -86,4 +86,8 @@ class OldroydBRheology final : public Rheology {
   Eigen::VectorXd solid_;  // empty or n_nodes, in [0, 1]
 };
 
+/// Registry entry "oldroyd-b": parameters relaxation_time (lambda_r) and viscosity_ratio
+/// (beta_r); its field is "conformation" (Cxx, Cxy, Cyy per velocity node).
+RheologyRegistry::Entry oldroyd_b_rheology_entry();
+
 }  // namespace dlm::fluid

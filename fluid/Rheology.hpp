@@ -1,7 +1,9 @@
 #pragma once
 /// \file Rheology.hpp
 /// Swappable constitutive model of the fluid (DESIGN.md section 2, "Rheology"), chosen by
-/// FluidOptions::rheology through make_rheology(); rheology_registry() lists the names.
+/// FluidOptions::rheology (name + its own parameters) from rheology_registry(). Adding a model
+/// = one new file deriving from Rheology and defining its registry entry (parameters and
+/// RheologyInfo) + one line in Rheology.cpp.
 ///
 /// The solvers treat every model the same way:
 ///  - the implicit viscous operators of Eqs. 28 and 29 use implicit_viscosity() (the total eta
@@ -19,6 +21,7 @@
 
 #include <Eigen/Core>
 
+#include "core/Registry.hpp"
 #include "fluid/FluidOptions.hpp"
 #include "fluid/RheologyContext.hpp"
 
@@ -47,10 +50,24 @@ class Rheology {
   virtual void set_solid_fraction(const Eigen::VectorXd& /*chi*/) {}
 };
 
-/// {name, one-line description} of every model.
-std::vector<std::pair<std::string, std::string>> rheology_registry();
+/// What other modules need to know of a model without building it: the field it stores (the
+/// output writer, the reader's `output.fields` choices and the memory estimate use it).
+struct RheologyInfo {
+  std::string field;         ///< name of its per-velocity-node field in output.fields, "" none
+  std::string field_label;   ///< what the field is, for the run plan ("conformation tensor")
+  int field_components = 0;  ///< doubles per velocity node of that field (state() layout)
+  std::string field_doc;     ///< one line for the key reference
+  std::size_t bytes_per_node = 0;  ///< bytes per velocity node it holds, transient peak included
+};
 
-/// The model named options.rheology; throws std::invalid_argument naming the valid ones.
+/// Models are built from their parameters and the fluid's options (viscosity, mesh).
+using RheologyRegistry = core::Registry<Rheology, RheologyInfo, const FluidOptions&>;
+
+/// Every model, in registry order.
+const RheologyRegistry& rheology_registry();
+
+/// The model options.rheology names; throws std::invalid_argument for an unknown name (listing
+/// the valid ones) or a bad parameter.
 std::unique_ptr<Rheology> make_rheology(const FluidOptions& options);
 
 }  // namespace dlm::fluid

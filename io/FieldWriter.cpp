@@ -7,6 +7,7 @@
 
 #include "coupler/Scene.hpp"
 #include "fluid/FluidSolver.hpp"
+#include "fluid/Rheology.hpp"
 #include "io/Hdf5.hpp"
 #include "io/RunRecord.hpp"
 #include "particles/ParticleSystem.hpp"
@@ -61,6 +62,11 @@ FieldWriter::FieldWriter(const std::string& dir, const coupler::Scene& scene,
     n_triangles_ = fluid->mesh().n_triangles();
     n_pressure_nodes_ = fluid->pressure_mesh().n_nodes();
     n_pressure_triangles_ = fluid->pressure_mesh().n_triangles();
+    const auto& info = fluid::rheology_registry().at(fluid->rheology().name()).info;
+    if (!info.field.empty() && wants(fields_, info.field.c_str())) {
+      rheology_field_ = info.field;
+      rheology_components_ = info.field_components;
+    }
   }
   if (particles) {
     const Group g = create_group(file.id(), "particles");
@@ -99,9 +105,10 @@ void FieldWriter::write(const coupler::Scene& scene) {
       if (wants(fields_, "pressure"))
         write_doubles(g.id(), "pressure", fluid->pressure().data(),
                       {static_cast<hsize_t>(n_pressure_nodes_)});
-      if (wants(fields_, "conformation")) {
-        const auto c = fluid->state().rheology;  // Cxx, Cxy, Cyy per velocity node
-        write_doubles(g.id(), "conformation", c.data(), {static_cast<hsize_t>(n_nodes_), 3});
+      if (!rheology_field_.empty()) {  // the rheology's state, components per velocity node
+        const auto c = fluid->state().rheology;
+        write_doubles(g.id(), rheology_field_.c_str(), c.data(),
+                      {static_cast<hsize_t>(n_nodes_), static_cast<hsize_t>(rheology_components_)});
       }
       if (wants(fields_, "particle_meshes") && particles) {
         std::vector<double> xy;
@@ -174,7 +181,7 @@ void FieldWriter::write_xdmf() const {
   for (const auto& o : outputs_) {
     x << " <Grid Name=\"step\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
       << "  <Time Value=\"" << o.time << "\"/>\n";
-    if (wants(fields_, "velocity") || wants(fields_, "conformation")) {  // velocity-mesh fields
+    if (wants(fields_, "velocity") || !rheology_field_.empty()) {  // velocity-mesh fields
       x << "  <Grid Name=\"velocity\" GridType=\"Uniform\">\n";
       topology("velocity", n_triangles_, n_nodes_);
       if (wants(fields_, "velocity"))
@@ -182,12 +189,17 @@ void FieldWriter::write_xdmf() const {
           << "   <DataItem Dimensions=\"" << n_nodes_
           << " 2\" NumberType=\"Float\" Precision=\"8\" "
           << "Format=\"HDF\">fields.h5:/" << o.group << "/velocity</DataItem>\n  </Attribute>\n";
-      if (wants(fields_, "conformation"))
-        x << "  <Attribute Name=\"conformation\" AttributeType=\"Matrix\" Center=\"Node\">\n"
-          << "   <DataItem Dimensions=\"" << n_nodes_
-          << " 3\" NumberType=\"Float\" Precision=\"8\" "
-          << "Format=\"HDF\">fields.h5:/" << o.group
-          << "/conformation</DataItem>\n  </Attribute>\n";
+      if (!rheology_field_.empty()) {
+        const char* type = rheology_components_ == 1   ? "Scalar"
+                           : rheology_components_ == 2 ? "Vector"
+                                                       : "Matrix";
+        x << "  <Attribute Name=\"" << rheology_field_ << "\" AttributeType=\"" << type
+          << "\" Center=\"Node\">\n"
+          << "   <DataItem Dimensions=\"" << n_nodes_ << " " << rheology_components_
+          << "\" NumberType=\"Float\" Precision=\"8\" "
+          << "Format=\"HDF\">fields.h5:/" << o.group << "/" << rheology_field_
+          << "</DataItem>\n  </Attribute>\n";
+      }
       x << "  </Grid>\n";
     }
     if (wants(fields_, "pressure")) {

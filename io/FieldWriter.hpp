@@ -5,7 +5,7 @@
 ///   /mesh/velocity/nodes [N,2] (cm), /mesh/velocity/triangles [M,3] (0-based)
 ///   /mesh/pressure/nodes, /mesh/pressure/triangles (the 2h mesh)
 ///   /fields/NNNNNN/{velocity [N,2] cm/s, pressure [Np] dyn/cm^2,
-///                   conformation [N,3] (Cxx, Cxy, Cyy; a rheology with a stress field),
+///                   the rheology's field, e.g. conformation [N,3] (Cxx, Cxy, Cyy; oldroyd-b),
 ///                   particle_nodes [P,2] cm, particle_triangles [T,3] (all bodies' meshes in
 ///                   the world frame)}, attributes time (s), step
 ///   /particles/table [rows, 8]: t,id,x,y,theta,u,v,omega (extendable; the particles.csv table)
@@ -43,6 +43,8 @@ class FieldWriter {
   std::vector<std::string> fields_;
   int n_nodes_ = 0, n_triangles_ = 0, n_pressure_nodes_ = 0, n_pressure_triangles_ = 0;
   int n_body_nodes_ = 0, n_body_triangles_ = 0;
+  std::string rheology_field_;  ///< the rheology's field if listed (RheologyInfo), else ""
+  int rheology_components_ = 0;
   std::vector<Output> outputs_;
 };
 

@@ -204,6 +204,126 @@ void JsonReader::vec2(const char* key, std::array<double, 2>& value, const Range
   (*resolved_)[key] = value;
 }
 
+void JsonReader::number_list(const char* key, std::vector<double>& value, std::size_t min_size,
+                             const Range& range, const char* unit, const char* doc) {
+  std::string def;
+  for (double x : value) def += (def.empty() ? "" : ", ") + format_number(x);
+  const std::string rule =
+      "at least " + std::to_string(min_size) + " numbers, each " + range.describe();
+  if (const Json* j = find(key, "array of numbers", unit, "[" + def + "]", rule, doc)) {
+    if (!j->is_array()) fail(key, "must be an array of numbers, got " + json_type(*j));
+    if (j->size() < min_size)
+      fail(key, "needs " + rule + " (got " + std::to_string(j->size()) + ")");
+    std::vector<double> out;
+    for (std::size_t i = 0; i < j->size(); ++i) {
+      const Json& e = (*j)[i];
+      const std::string p = std::string(key) + "/" + std::to_string(i);
+      if (!e.is_number()) fail(p, "must be a number, got " + json_type(e));
+      const double x = e.get<double>();
+      if (!range.contains(x))
+        fail(p, "must be " + range.describe() + " (got " + format_number(x) + ")");
+      out.push_back(x);
+    }
+    value = out;
+  }
+  (*resolved_)[key] = value;
+}
+
+void JsonReader::parameter(const core::ParameterSpec& spec, core::Parameters& values,
+                           const std::string& doc) {
+  using Type = core::ParameterSpec::Type;
+  const core::ParameterValue def =
+      values.has(spec.key) ? values.values().at(spec.key) : spec.default_value;
+  const char* key = spec.key.c_str();
+  const Range range{spec.lo, spec.hi, spec.lo_open, spec.hi_open};
+  switch (spec.type) {
+    case Type::number: {
+      double v = std::holds_alternative<long>(def) ? static_cast<double>(std::get<long>(def))
+                                                   : std::get<double>(def);
+      number(key, v, range, spec.unit.c_str(), doc.c_str());
+      values.set(spec.key, v);
+      break;
+    }
+    case Type::integer: {
+      int v = static_cast<int>(std::get<long>(def));
+      const auto bound = [](double x) {
+        return static_cast<int>(std::clamp(x, -2147483647.0, 2147483647.0));
+      };
+      integer(key, v, bound(spec.lo), bound(spec.hi), doc.c_str());
+      values.set(spec.key, v);
+      break;
+    }
+    case Type::boolean: {
+      bool v = std::get<bool>(def);
+      boolean(key, v, doc.c_str());
+      values.set(spec.key, v);
+      break;
+    }
+    case Type::text: {
+      std::string v = std::get<std::string>(def);
+      text(key, v, doc.c_str());
+      values.set(spec.key, v);
+      break;
+    }
+    case Type::choice: {
+      std::string v = std::get<std::string>(def);
+      std::vector<Choice> choices;
+      for (const auto& [name, meaning] : spec.choices) choices.push_back({name, meaning});
+      choice(key, v, choices, doc.c_str());
+      values.set(spec.key, v);
+      break;
+    }
+    case Type::number_list: {
+      std::vector<double> v = std::get<std::vector<double>>(def);
+      number_list(key, v, spec.min_size, range, spec.unit.c_str(), doc.c_str());
+      values.set(spec.key, v);
+      break;
+    }
+  }
+}
+
+void JsonReader::model(const char* key, core::ModelChoice& choice_value,
+                       const std::vector<ModelEntry>& entries, const char* doc) {
+  std::vector<Choice> choices;
+  for (const auto& e : entries) choices.push_back({e.name, e.description});
+  choice(key, choice_value.name, choices, doc);
+  const ModelEntry* chosen = nullptr;
+  for (const auto& e : entries)
+    if (e.name == choice_value.name) chosen = &e;
+  if (!chosen) fail(key, "unknown value '" + choice_value.name + "'");  // a bad default
+  core::Parameters read;
+  const auto declared_by = [](const ModelEntry& e, const std::string& k) {
+    for (const auto& s : *e.parameters)
+      if (s.key == k) return true;
+    return false;
+  };
+  for (const auto& s : *chosen->parameters) {
+    if (choice_value.parameters.has(s.key))
+      read.set(s.key, choice_value.parameters.values().at(s.key));
+    parameter(s, read, ctx_.document ? "`" + chosen->name + "`: " + s.doc : s.doc);
+  }
+  choice_value.parameters = read;
+  std::vector<std::string> seen;
+  for (const auto& e : entries) {
+    if (&e == chosen) continue;
+    for (const auto& s : *e.parameters) {
+      if (declared_by(*chosen, s.key)) continue;
+      if (ctx_.document) {  // listed once per entry that declares it
+        core::Parameters scratch;
+        parameter(s, scratch, "`" + e.name + "`: " + s.doc);
+        continue;
+      }
+      if (std::find(seen.begin(), seen.end(), s.key) != seen.end()) continue;
+      seen.push_back(s.key);
+      known_.push_back(s.key);
+      if (node_ && node_->contains(s.key))
+        ctx_.warnings.push_back(path_of(s.key) + " belongs to " + path_of(key) + " \"" + e.name +
+                                "\", not to the chosen \"" + choice_value.name +
+                                "\": it has no effect");
+    }
+  }
+}
+
 JsonReader JsonReader::object(const char* key, const char* doc) {
   const Json* j = find(key, "object", "", "", "", doc);
   if (j && !j->is_object()) fail(key, "must be an object, got " + json_type(*j));

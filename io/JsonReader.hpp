@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/Parameters.hpp"
+
 namespace dlm::io {
 
 using Json = nlohmann::ordered_json;
@@ -58,7 +60,31 @@ struct ReadContext {
   std::string file;
   bool document = false;  ///< walk every key once with defaults and record KeyDoc
   std::vector<KeyDoc> docs;
+  std::vector<std::string> warnings;  ///< advice found while reading (e.g. ignored keys)
 };
+
+/// What the reader needs of one registry entry (core/Registry.hpp): its name, meaning and the
+/// declaration of its parameters.
+struct ModelEntry {
+  std::string name;
+  std::string description;
+  const std::vector<core::ParameterSpec>* parameters = nullptr;
+};
+
+/// The entries of a core::Registry, for JsonReader::model.
+template <class Registry>
+std::vector<ModelEntry> model_entries(const Registry& registry) {
+  std::vector<ModelEntry> out;
+  for (const auto& e : registry.entries()) out.push_back({e.name, e.description, &e.parameters});
+  return out;
+}
+/// The names and meanings of a registry's entries, for JsonReader::choice.
+template <class Registry>
+std::vector<Choice> registry_choices(const Registry& registry) {
+  std::vector<Choice> out;
+  for (const auto& e : registry.entries()) out.push_back({e.name, e.description});
+  return out;
+}
 
 /// Reads the keys of one JSON object `node` (null: absent, all defaults) at `path`, writing the
 /// resolved values into `resolved` (an object). Call finish() after the last key: any key of the
@@ -78,6 +104,19 @@ class JsonReader {
                    const std::vector<Choice>& choices, const char* doc);
   void vec2(const char* key, std::array<double, 2>& value, const Range& range, const char* unit,
             const char* doc);
+  /// An array of at least `min_size` numbers, each in `range`.
+  void number_list(const char* key, std::vector<double>& value, std::size_t min_size,
+                   const Range& range, const char* unit, const char* doc);
+
+  /// A model chosen by name at `key` among `entries`, and the parameters its entry declares,
+  /// read from this same object with their types, units, defaults and ranges (choice.parameters
+  /// gets every declared key; values already in it act as defaults). A key that only another
+  /// entry declares is accepted with a warning (it has no effect). Document mode lists the keys
+  /// of every entry, each meaning prefixed with its entry's name.
+  void model(const char* key, core::ModelChoice& choice, const std::vector<ModelEntry>& entries,
+             const char* doc);
+  /// One declared parameter: read into `values` (default: its value there, else the spec's).
+  void parameter(const core::ParameterSpec& spec, core::Parameters& values, const std::string& doc);
 
   /// A nested object; an absent one reads as {} (all defaults).
   JsonReader object(const char* key, const char* doc);

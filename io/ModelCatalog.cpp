@@ -5,18 +5,10 @@
 #include "fluid/Rheology.hpp"
 #include "fluid/VelocityBlockSolver.hpp"
 #include "fluid/WallConditions.hpp"
-#include "particles/CollisionModel.hpp"
-#include "particles/ParticleIntegrator.hpp"
 
 namespace dlm::io {
 
 namespace {
-template <class Info>
-std::vector<Choice> to_choices(const std::vector<Info>& infos) {
-  std::vector<Choice> out;
-  for (const auto& i : infos) out.push_back({i.name, i.description});
-  return out;
-}
 std::vector<Choice> to_choices(const std::vector<std::pair<std::string, std::string>>& infos) {
   std::vector<Choice> out;
   for (const auto& [name, description] : infos) out.push_back({name, description});
@@ -24,11 +16,8 @@ std::vector<Choice> to_choices(const std::vector<std::pair<std::string, std::str
 }
 }  // namespace
 
-std::vector<Choice> rheology_choices() {
-  return to_choices(fluid::rheology_registry());
-}
 std::vector<Choice> advection_choices() {
-  return to_choices(fluid::advection_registry());
+  return registry_choices(fluid::advection_registry());
 }
 std::vector<Choice> velocity_solver_choices() {
   return to_choices(fluid::VelocityBlockSolver::method_registry());
@@ -40,25 +29,25 @@ std::vector<Choice> shape_choices() {
   return {{"disk", "circular disk of `radius`"},
           {"ellipse", "ellipse of `semi_major` x `semi_minor`"}};
 }
-std::vector<Choice> collision_choices() {
-  return to_choices(particles::collision_models());
-}
-std::vector<Choice> integrator_choices() {
-  return to_choices(particles::particle_integrators());
-}
 std::vector<Choice> rigidity_choices() {
-  return to_choices(coupler::rigidity_solvers());
+  return registry_choices(coupler::rigidity_solver_registry());
 }
 std::vector<Choice> rigidity_coupling_choices() {
-  return to_choices(coupler::rigidity_couplings());
+  std::vector<Choice> out;
+  for (const auto& c : coupler::rigidity_couplings()) out.push_back({c.name, c.description});
+  return out;
 }
 std::vector<Choice> field_choices() {
-  return {{"velocity", "fluid velocity at the velocity-mesh nodes"},
-          {"pressure", "pressure at the pressure-mesh (2h) nodes"},
-          {"conformation",
-           "polymer conformation tensor (Cxx, Cxy, Cyy) at the velocity nodes "
-           "(a rheology with a stress field, e.g. oldroyd-b)"},
-          {"particle_meshes", "each body's particle mesh in the world frame"}};
+  std::vector<Choice> out = {{"velocity", "fluid velocity at the velocity-mesh nodes"},
+                             {"pressure", "pressure at the pressure-mesh (2h) nodes"}};
+  for (const auto& e : fluid::rheology_registry().entries()) {  // the rheologies' own fields
+    if (e.info.field.empty()) continue;
+    bool listed = false;
+    for (const auto& c : out) listed = listed || c.name == e.info.field;
+    if (!listed) out.push_back({e.info.field, e.info.field_doc + " (rheology " + e.name + ")"});
+  }
+  out.push_back({"particle_meshes", "each body's particle mesh in the world frame"});
+  return out;
 }
 
 }  // namespace dlm::io

@@ -8,10 +8,13 @@
 #include <sstream>
 
 #include "coupler/Scene.hpp"
+#include "fluid/Rheology.hpp"
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
 #include "io/ModelCatalog.hpp"
 #include "io/SceneRules.hpp"
+#include "particles/CollisionModel.hpp"
+#include "particles/ParticleIntegrator.hpp"
 
 namespace dlm::io {
 
@@ -37,11 +40,8 @@ void read_fluid(JsonReader r, fluid::FluidOptions& f,
   r.number("density", f.density, Range::positive(kMaxDensity), "g/cm^3", "fluid density rho_f");
   r.number("viscosity", f.viscosity, Range::positive(kMaxViscosity), "g/(cm s)",
            "dynamic viscosity eta (total viscosity for viscoelastic models)");
-  r.choice("rheology", f.rheology, rheology_choices(), "constitutive model of the fluid");
-  r.number("relaxation_time", f.relaxation_time, Range::positive(1e6), "s",
-           "oldroyd-b: polymer relaxation time lambda_r (seed Section 4: 3 s)");
-  r.number("viscosity_ratio", f.viscosity_ratio, Range::open_closed(0.0, 1.0), "",
-           "oldroyd-b: solvent share eta_s / eta of the viscosity (the seed does not state it)");
+  r.model("rheology", f.rheology, model_entries(fluid::rheology_registry()),
+          "constitutive model of the fluid");
   r.choice("advection", f.advection, advection_choices(),
            "method of the advection sub-step (Eq. 29)");
   shares_default(f);
@@ -168,39 +168,13 @@ void read_particles(JsonReader r, particles::ParticleOptions& p, const std::stri
     r.fail("list", "a particles section needs at least one body (in 'list' or 'file')");
 
   JsonReader c = r.object("collision", "collision model (Glowinski et al. 1999 by default)");
-  auto& co = p.collision;
-  c.choice("model", co.model, collision_choices(), "collision model");
-  c.number("range", co.range, Range::positive(kMaxLength), "cm",
-           "glowinski: safety range rho within which the repulsive force acts");
-  c.number("stiffness_particles", co.stiffness_particles, Range::positive(1e6), "",
-           "glowinski: epsilon_P, particle-particle stiffness parameter (smaller = stiffer)");
-  c.number("stiffness_walls", co.stiffness_walls, Range::positive(1e6), "",
-           "glowinski: epsilon_W, particle-wall stiffness parameter (smaller = stiffer)");
-  c.number(
-      "force_scale", co.force_scale, Range::non_negative(1e15), "dyn",
-      "glowinski: force scale c_ij (0: the pair's mean weight (M_i + M_j)/2 |g|, walls M_i |g|)");
-  c.number("spring_stiffness", co.spring_stiffness, Range::positive(1e15), "g/s^2",
-           "spring-dashpot: normal stiffness k_n");
-  c.number("restitution", co.restitution, Range::open_closed(0.0, 1.0), "",
-           "spring-dashpot: coefficient of restitution e");
+  c.model("model", p.collision, model_entries(particles::collision_registry()), "collision model");
   c.finish();
 
   JsonReader g = r.object("integrator", "particle position integrator (Eqs. 25-27)");
   auto& io = p.integrator;
-  g.choice("model", io.model, integrator_choices(), "particle integrator");
-  g.integer("substeps", io.substeps, 1, 1000000,
-            "substep: K collision sub-steps per step (Eq. 25)");
-  g.number("rtol", io.rtol, Range::open_closed(0.0, 1e-1), "", "cvode: relative tolerance");
-  g.number("atol", io.atol, Range::open_closed(0.0, 1.0), "cm", "cvode: absolute tolerance");
-  g.integer("max_steps", io.max_steps, 1, 100000000, "cvode: internal steps allowed per time step");
-  g.choice("linear_solver", io.linear_solver,
-           {{"dense", "exact difference-quotient Jacobian, O(N^2) memory (few bodies)"},
-            {"gmres", "matrix-free SPGMR, O(N) memory (many bodies)"}},
-           "cvode: Newton linear solver");
-  g.boolean("seed_verbatim", io.seed_verbatim,
-            "substep: true = Eqs. 25-26 letter for letter (collision velocity of earlier "
-            "sub-steps dropped, so a constant force F moves a body by F dt^2/(2MK)); false = "
-            "that velocity is carried into later sub-steps (exact for constant F, converges in K)");
+  g.model("model", io.model, model_entries(particles::integrator_registry()),
+          "particle integrator");
   g.number("max_penetration", io.max_penetration, Range::positive(10.0), "",
            "failure bound: a gap below -this x the smaller bounding radius stops the run (exit 3)");
   g.number("max_energy_growth", io.max_energy_growth, Range::any(1e6), "",
@@ -324,6 +298,7 @@ SceneConfig parse_scene(const std::string& text, const std::string& file,
   ReadContext ctx{file, false, {}};
   Json resolved = Json::object();
   read_scene(JsonReader(ctx, &root, "", &resolved), c);
+  c.warnings = ctx.warnings;
   check_scene_rules(c);
   c.resolved_json = resolved.dump(2);
   return c;

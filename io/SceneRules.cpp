@@ -10,8 +10,10 @@
 
 #include "coupler/Scene.hpp"
 #include "fluid/MemoryEstimate.hpp"
+#include "fluid/Rheology.hpp"
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
+#include "particles/CollisionModel.hpp"
 #include "particles/MemoryEstimate.hpp"
 
 namespace dlm::io {
@@ -152,9 +154,10 @@ void check_bodies(SceneConfig& c) {
                             ") must not be finer than the fluid mesh (h = " + fmt(h) +
                             "): Glowinski et al. (1999) and the seed (Section 3) report loss of "
                             "stability for h_p < h");
-    if (p.collision.model == "glowinski" && p.collision.range < 0.5 * h)
-      c.warnings.push_back("/particles/collision/range = " + fmt(p.collision.range) +
-                           " is below h/2 = " + fmt(0.5 * h) +
+    const double range = particles::make_collision_model(p.collision)->range();
+    if (range > 0.0 && range < 0.5 * h)
+      c.warnings.push_back("/particles/collision: the " + p.collision.name + " force range " +
+                           fmt(range) + " is below h/2 = " + fmt(0.5 * h) +
                            ": bodies may come closer than a cell before they repel "
                            "(Glowinski et al. 1999 use about h to 2h)");
     // The coupling of Eq. 30 to the viscous sub-steps (coupler/Scene.hpp).
@@ -189,10 +192,18 @@ void check_output(const SceneConfig& c) {
   const auto wants = [&](const char* f) {
     return std::find(o.fields.begin(), o.fields.end(), f) != o.fields.end();
   };
-  if (wants("conformation") && c.scene.fluid && c.scene.fluid->rheology == "newtonian")
-    throw ConfigError(c.file, "/output/fields",
-                      "'conformation' needs a rheology with a stress field (fluid.rheology "
-                      "\"oldroyd-b\"); a newtonian fluid has none");
+  if (c.scene.fluid) {  // a rheology's own field needs that rheology
+    const auto& chosen = c.scene.fluid->rheology.name;
+    const auto& registry = fluid::rheology_registry();
+    for (const auto& e : registry.entries()) {
+      const std::string& field = e.info.field;
+      if (field.empty() || !wants(field.c_str()) || registry.at(chosen).info.field == field)
+        continue;
+      throw ConfigError(c.file, "/output/fields",
+                        "'" + field + "' needs a rheology with a stress field (fluid.rheology \"" +
+                            e.name + "\"); a " + chosen + " fluid has none");
+    }
+  }
   if (wants("particle_meshes") && !c.scene.particles)
     throw ConfigError(c.file, "/output/fields", "'particle_meshes' needs particles");
   if (!c.scene.fluid && !o.probes.empty())

@@ -1,7 +1,6 @@
 #include "particles/CollisionForces.hpp"
 
 #include "particles/ContactGeometry.hpp"
-#include "particles/GlowinskiCollision.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +31,6 @@ CollisionForces::CollisionForces(const ParticleSystem& system, const CollisionMo
       g_norm_(system.gravity().norm()),
       // A fifth of the largest interaction distance: a rebuild after a displacement of a tenth
       // of it, i.e. rarely within one step, while the list stays short.
-      glowinski_(dynamic_cast<const GlowinskiCollision*>(&model)),
       range_(model.range()),
       skin_(0.2 * (2.0 * system.max_bounding_radius() + range_)) {
   const int n = system.n_bodies();
@@ -133,7 +131,7 @@ bool CollisionForces::visit_pair(int i, int j, const Eigen::Matrix2Xd& x,
   const double* m = system_.masses().data();
   const ContactInput in{c, false, m[i], m[j], 0.5 * (m[i] + m[j]) * g_norm_, vr0 * n0 + vr1 * n1};
   note_gap(diag, c.gap / std::min(ri, rj), c.gap, i, j);
-  const double f = glowinski_ ? glowinski_->force(in) : model_.normal_force(in);
+  const double f = model_.normal_force(in);
   if (f == 0.0) return false;
   ++diag.n_contacts;
   r.f0 = f * n0;

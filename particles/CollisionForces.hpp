@@ -52,8 +52,6 @@ struct PairResponse {
   double t_i = 0.0, t_j = 0.0;  ///< dyn cm
 };
 
-class GlowinskiCollision;
-
 class CollisionForces {
  public:
   CollisionForces(const ParticleSystem& system, const CollisionModel& model,
@@ -92,9 +90,8 @@ class CollisionForces {
   const CollisionModel& model_;
   bool use_cell_list_;
   double g_norm_;
-  const GlowinskiCollision* glowinski_;  ///< model_ if it is Glowinski's (direct calls), or null
-  double range_;                         ///< model_.range(), cm
-  double skin_;                          ///< Verlet skin, cm
+  double range_;  ///< model_.range(), cm
+  double skin_;   ///< Verlet skin, cm
   CellList cells_;
   std::vector<int> candidates_;
   bool pairs_built_ = false;

@@ -1,16 +1,17 @@
 #pragma once
 /// \file CollisionModel.hpp
 /// Collision response: turns one Contact (from ContactGeometry) into the magnitude of a normal
-/// force. Chosen by CollisionOptions::model through make_collision_model(); the registry
-/// collision_models() lists every name with a one-line description. Adding a model = one new
-/// file deriving from CollisionModel + one line in CollisionModel.cpp.
+/// force. Chosen by name (the scene's `particles.collision.model`) from collision_registry(),
+/// whose entries declare each model's own parameters (core/Registry.hpp). Adding a model = one
+/// new file deriving from CollisionModel and defining its registry entry + one line in
+/// CollisionModel.cpp.
 ///
 /// Sign convention (Contact.hpp): the force is -f n on body i and +f n on body j (or the
 /// wall), applied at the contact points, so f > 0 is repulsive; the torque on i is
 /// (point_i - X_i) x (-f n).
 
+#include "core/Registry.hpp"
 #include "particles/Contact.hpp"
-#include "particles/ParticleOptions.hpp"
 
 #include <limits>
 #include <memory>
@@ -44,16 +45,18 @@ class CollisionModel {
   virtual double normal_force(const ContactInput& input) const = 0;
 };
 
-struct ModelInfo {
-  std::string name;
-  std::string description;
+/// What the coupler's plan needs of a model without building it.
+struct CollisionInfo {
+  bool has_forces = true;  ///< false: the model never produces a force (the search is skipped)
 };
 
-/// Every collision model: name and one-line description, in registry order.
-std::vector<ModelInfo> collision_models();
+using CollisionRegistry = core::Registry<CollisionModel, CollisionInfo>;
 
-/// The model CollisionOptions::model names, built from the options. Throws
-/// std::invalid_argument for an unknown name (listing the valid ones) or bad parameters.
-std::unique_ptr<CollisionModel> make_collision_model(const CollisionOptions& options);
+/// Every collision model, in registry order.
+const CollisionRegistry& collision_registry();
+
+/// The model `choice` names, built from its parameters (defaults for the missing ones). Throws
+/// std::invalid_argument for an unknown name (listing the valid ones) or a bad parameter.
+std::unique_ptr<CollisionModel> make_collision_model(const core::ModelChoice& choice);
 
 }  // namespace dlm::particles

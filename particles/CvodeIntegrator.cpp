@@ -58,15 +58,37 @@ struct CvodeIntegrator::Solver {
   sunindextype n_eq = 0;
 };
 
-CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options) : ParticleIntegrator(options) {
-  if (!(options.rtol > 0.0) || !(options.atol > 0.0)) {
-    throw std::invalid_argument("integrator.rtol and integrator.atol must be > 0");
-  }
-  if (options.max_steps < 1) throw std::invalid_argument("integrator.max_steps must be >= 1");
-  if (options.linear_solver != "dense" && options.linear_solver != "gmres") {
-    throw std::invalid_argument("integrator.linear_solver = \"" + options.linear_solver +
-                                "\" is unknown; valid: \"dense\", \"gmres\"");
-  }
+CvodeIntegrator::CvodeIntegrator(const core::Parameters& parameters,
+                                 const IntegratorOptions& options)
+    : ParticleIntegrator(options),
+      rtol_(parameters.number("rtol")),
+      atol_(parameters.number("atol")),
+      max_steps_(parameters.integer("max_steps")),
+      dense_(parameters.text("linear_solver") == "dense") {}
+
+IntegratorRegistry::Entry cvode_integrator_entry() {
+  return {
+      "cvode",
+      "SUNDIALS CVODE BDF with Newton iterations, adaptive steps (stiff contacts)",
+      {core::number("rtol", 1e-8, 0.0, 1e-1, "", "relative tolerance", true),
+       core::number("atol", 1e-10, 0.0, 1.0, "cm", "absolute tolerance", true),
+       core::integer("max_steps", 100000, 1, 100000000, "internal steps allowed per time step"),
+       core::choice("linear_solver", "dense",
+                    {{"dense", "exact difference-quotient Jacobian, O(N^2) memory (few bodies)"},
+                     {"gmres", "matrix-free SPGMR, O(N) memory (many bodies)"}},
+                    "Newton linear solver")},
+      [](const core::Parameters& p, const IntegratorOptions& o) {
+        return std::make_unique<CvodeIntegrator>(p, o);
+      },
+      {[](const core::Parameters& p, double n) {
+        const double n_eq = 6.0 * n;  // CVODE vectors and history
+        double bytes = 30.0 * n_eq * sizeof(double);
+        if (p.text("linear_solver") == "dense")  // the dense Jacobian and its factor
+          bytes += 2.0 * n_eq * n_eq * sizeof(double) + n_eq * sizeof(long);
+        else  // SPGMR Krylov basis (maxl = 5) + work
+          bytes += 12.0 * n_eq * sizeof(double);
+        return bytes;
+      }}};
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
@@ -135,10 +157,10 @@ void CvodeIntegrator::advance(const ParticleSystem& system, CollisionForces& for
   void* mem = s.memory.get();
   if (fresh) {
     check(CVodeInit(mem, &cvode_rhs, 0.0, s.y.get()), "CVodeInit");
-    check(CVodeSStolerances(mem, options_.rtol, options_.atol), "CVodeSStolerances");
+    check(CVodeSStolerances(mem, rtol_, atol_), "CVodeSStolerances");
     check(CVodeSetUserData(mem, this), "CVodeSetUserData");
-    check(CVodeSetMaxNumSteps(mem, options_.max_steps), "CVodeSetMaxNumSteps");
-    if (options_.linear_solver == "dense") {
+    check(CVodeSetMaxNumSteps(mem, max_steps_), "CVodeSetMaxNumSteps");
+    if (dense_) {
       s.matrix.reset(check_ptr(SUNDenseMatrix(n_eq, n_eq, s.context.get()), "SUNDenseMatrix"));
       s.linear_solver.reset(check_ptr(SUNLinSol_Dense(s.y.get(), s.matrix.get(), s.context.get()),
                                       "SUNLinSol_Dense"));

@@ -8,7 +8,7 @@
 /// Method: variable-order variable-step BDF (CV_BDF), Newton iteration with a dense direct
 /// linear solver and CVODE's difference-quotient Jacobian ("dense", O((6N)^2) memory, for up to
 /// a few hundred bodies) or matrix-free GMRES ("gmres", SPGMR without preconditioner, O(N)
-/// memory); scalar tolerances rtol, atol (IntegratorOptions); at most max_steps internal steps
+/// memory); scalar tolerances rtol, atol (its parameters); at most max_steps internal steps
 /// per time step; CVodeSetStopTime(dt) so that no step passes the end of the time step.
 /// Returns X^{n+1}, theta^{n+1}, A_c^{n+1} (Eq. 27), dV_c exactly as SubstepIntegrator does.
 ///
@@ -26,7 +26,8 @@ namespace dlm::particles {
 
 class CvodeIntegrator final : public ParticleIntegrator {
  public:
-  explicit CvodeIntegrator(const IntegratorOptions& options);
+  /// `parameters`: those of cvode_integrator_entry() (all set).
+  CvodeIntegrator(const core::Parameters& parameters, const IntegratorOptions& options);
   ~CvodeIntegrator() override;
   std::string name() const final { return "cvode"; }
   /// Internal CVODE steps of the last time step.
@@ -42,6 +43,9 @@ class CvodeIntegrator final : public ParticleIntegrator {
   /// y' = f(y) (callback body; may throw).
   void rhs(const double* y, double* ydot);
 
+  double rtol_, atol_;
+  long max_steps_;
+  bool dense_;  ///< linear_solver "dense" (else "gmres")
   std::unique_ptr<Solver> solver_;
   // Valid during advance() only.
   const ParticleSystem* system_ = nullptr;  // non-owning
@@ -53,5 +57,8 @@ class CvodeIntegrator final : public ParticleIntegrator {
   long last_steps_ = 0;
   std::exception_ptr error_;
 };
+
+/// Registry entry "cvode" with its parameters.
+IntegratorRegistry::Entry cvode_integrator_entry();
 
 }  // namespace dlm::particles

@@ -18,8 +18,8 @@
 /// the centre line (the closest points are the mirror images of each other at a wall, so the
 /// mirror gap is still 2 g_wall). The force keeps acting (quadratically growing) below g = 0.
 ///
-/// Parameters (CollisionOptions): range = rho, stiffness_particles = eps_P,
-/// stiffness_walls = eps_W, force_scale = c (0: the pair's mean weight (M_i + M_j)/2 |g|,
+/// Parameters (declared in glowinski_collision_entry()): range = rho, stiffness_particles =
+/// eps_P, stiffness_walls = eps_W, force_scale = c (0: the pair's mean weight (M_i + M_j)/2 |g|,
 /// walls M_i |g|, as commonly chosen after Glowinski et al.).
 
 #include "particles/CollisionModel.hpp"
@@ -28,12 +28,11 @@ namespace dlm::particles {
 
 class GlowinskiCollision final : public CollisionModel {
  public:
-  explicit GlowinskiCollision(const CollisionOptions& options);
+  /// From the parameters of glowinski_collision_entry() (all set: the registry fills defaults).
+  explicit GlowinskiCollision(const core::Parameters& parameters);
   std::string name() const final { return "glowinski"; }
   double range() const final { return rho_; }
-  double normal_force(const ContactInput& input) const final { return force(input); }
-  /// The force law, non-virtual and inline (CollisionForces calls it directly in its hot loop).
-  double force(const ContactInput& input) const {
+  double normal_force(const ContactInput& input) const final {
     const double c = force_scale_ > 0.0 ? force_scale_ : input.weight;
     // Walls: the gap to the mirror particle is twice the gap to the wall.
     const double gap = input.wall ? 2.0 * input.contact.gap : input.contact.gap;
@@ -45,5 +44,8 @@ class GlowinskiCollision final : public CollisionModel {
  private:
   double rho_, eps_p_, eps_w_, force_scale_;
 };
+
+/// Registry entry "glowinski" with its parameters.
+CollisionRegistry::Entry glowinski_collision_entry();
 
 }  // namespace dlm::particles

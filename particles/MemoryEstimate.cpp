@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "particles/ParticleIntegrator.hpp"
+
 namespace dlm::particles {
 
 std::size_t estimate_memory_bytes(const ParticleOptions& options) {
@@ -20,15 +22,11 @@ std::size_t estimate_memory_bytes(const ParticleOptions& options) {
                        + n * (sizeof(ParticleSpec) + 96.0)  // options copy, shape objects
                        + n * 3 * sizeof(int) + (4 * n + 17) * sizeof(int);  // cell list
   double integrator = 20.0 * 3.0 * n * sizeof(double);  // substep scratch + step results
-  if (options.integrator.model == "cvode") {
-    const double n_eq = 6.0 * n;
-    integrator += 30.0 * n_eq * sizeof(double);
-    if (options.integrator.linear_solver == "dense") {
-      integrator += 2.0 * n_eq * n_eq * sizeof(double) + n_eq * sizeof(long);
-    } else {
-      integrator += 12.0 * n_eq * sizeof(double);  // SPGMR Krylov basis (maxl = 5) + work
-    }
-  }
+  const auto& chosen = options.integrator.model;
+  const auto& entry = integrator_registry().at(chosen.name);
+  if (entry.info.extra_bytes)
+    integrator += entry.info.extra_bytes(
+        core::Parameters::with_defaults(entry.parameters, chosen.parameters), n);
   return static_cast<std::size_t>(1.5 * (mesh_bytes + state + integrator)) + 65536;
 }
 

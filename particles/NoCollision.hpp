@@ -14,4 +14,13 @@ class NoCollision final : public CollisionModel {
   double normal_force(const ContactInput&) const final { return 0.0; }
 };
 
+/// Registry entry "none" (no parameters).
+inline CollisionRegistry::Entry no_collision_entry() {
+  return {"none",
+          "no collision force",
+          {},
+          [](const core::Parameters&) { return std::make_unique<NoCollision>(); },
+          {false}};
+}
+
 }  // namespace dlm::particles

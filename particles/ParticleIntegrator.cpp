@@ -5,9 +5,7 @@
 #include "particles/SubstepIntegrator.hpp"
 
 #include <cmath>
-#include "particles/ModelRegistry.hpp"
 
-#include <functional>
 #include <sstream>
 #include <stdexcept>
 
@@ -85,26 +83,14 @@ StepResult ParticleIntegrator::step(const ParticleSystem& system, CollisionForce
   return out;
 }
 
-namespace {
-using Entry = RegistryEntry<ParticleIntegrator, IntegratorOptions>;
-
-const std::vector<Entry>& registry() {
-  static const std::vector<Entry> entries{
-      {{"substep", "explicit update with K collision sub-steps (seed Eqs. 25-27)"},
-       [](const IntegratorOptions& o) { return std::make_unique<SubstepIntegrator>(o); }},
-      {{"cvode", "SUNDIALS CVODE BDF with Newton iterations, adaptive steps (stiff contacts)"},
-       [](const IntegratorOptions& o) { return std::make_unique<CvodeIntegrator>(o); }},
-  };
-  return entries;
-}
-}  // namespace
-
-std::vector<ModelInfo> particle_integrators() {
-  return registry_infos(registry());
+const IntegratorRegistry& integrator_registry() {
+  static const IntegratorRegistry registry("integrator", "particles.integrator.model",
+                                           {substep_integrator_entry(), cvode_integrator_entry()});
+  return registry;
 }
 
 std::unique_ptr<ParticleIntegrator> make_particle_integrator(const IntegratorOptions& options) {
-  return make_from_registry(registry(), options.model, options, "integrator.model", "integrators");
+  return integrator_registry().make(options.model, options);
 }
 
 }  // namespace dlm::particles

@@ -22,11 +22,13 @@
 /// Failures: step() throws ParticleFailure for a non-finite result, a centre outside the box, or
 /// a contact deeper than IntegratorOptions::max_penetration x the smaller bounding radius.
 
+#include "core/Registry.hpp"
 #include "particles/CollisionForces.hpp"
 #include "particles/ParticleOptions.hpp"
 #include "particles/ParticleSystem.hpp"
 
 #include <Eigen/Dense>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,11 +79,21 @@ class ParticleIntegrator {
   IntegratorOptions options_;
 };
 
-/// Every integrator: name and one-line description.
-std::vector<ModelInfo> particle_integrators();
+/// What the memory estimate needs of an integrator without building it.
+struct IntegratorInfo {
+  /// Bytes of its own work arrays for n bodies beyond the shared step scratch (null: none).
+  std::function<double(const core::Parameters&, double n_bodies)> extra_bytes;
+};
 
-/// The integrator IntegratorOptions::model names; throws std::invalid_argument for an unknown
-/// name (listing the valid ones) or bad parameters.
+/// Integrators are built from their parameters and the shared failure bounds.
+using IntegratorRegistry =
+    core::Registry<ParticleIntegrator, IntegratorInfo, const IntegratorOptions&>;
+
+/// Every integrator, in registry order.
+const IntegratorRegistry& integrator_registry();
+
+/// The integrator options.model names; throws std::invalid_argument for an unknown name
+/// (listing the valid ones) or a bad parameter.
 std::unique_ptr<ParticleIntegrator> make_particle_integrator(const IntegratorOptions& options);
 
 }  // namespace dlm::particles

@@ -2,18 +2,12 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 namespace dlm::particles {
 
-SpringDashpotCollision::SpringDashpotCollision(const CollisionOptions& options)
-    : k_n_(options.spring_stiffness) {
-  if (!(k_n_ > 0.0)) throw std::invalid_argument("collision.spring_stiffness must be > 0");
-  const double e = options.restitution;
-  if (!(e > 0.0 && e <= 1.0)) {
-    throw std::invalid_argument("collision.restitution = " + std::to_string(e) +
-                                ": must be in (0, 1]");
-  }
+SpringDashpotCollision::SpringDashpotCollision(const core::Parameters& parameters)
+    : k_n_(parameters.number("spring_stiffness")) {
+  const double e = parameters.number("restitution");
   const double ln_e = std::log(e);
   zeta_ = -ln_e / std::sqrt(std::numbers::pi * std::numbers::pi + ln_e * ln_e);  // Schaefer 1996
 }
@@ -25,6 +19,15 @@ double SpringDashpotCollision::normal_force(const ContactInput& input) const {
       input.wall ? input.mass_i : input.mass_i * input.mass_j / (input.mass_i + input.mass_j);
   const double c_n = 2.0 * zeta_ * std::sqrt(m_eff * k_n_);
   return k_n_ * delta + c_n * input.normal_velocity;  // Cundall & Strack 1979
+}
+
+CollisionRegistry::Entry spring_dashpot_collision_entry() {
+  return {"spring-dashpot",
+          "linear spring-dashpot DEM contact (Cundall & Strack 1979), stiffness k_n and "
+          "restitution e",
+          {core::positive("spring_stiffness", 1e5, 1e15, "g/s^2", "normal stiffness k_n"),
+           core::number("restitution", 0.9, 0.0, 1.0, "", "coefficient of restitution e", true)},
+          [](const core::Parameters& p) { return std::make_unique<SpringDashpotCollision>(p); }};
 }
 
 }  // namespace dlm::particles

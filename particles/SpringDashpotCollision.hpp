@@ -23,7 +23,8 @@ namespace dlm::particles {
 
 class SpringDashpotCollision final : public CollisionModel {
  public:
-  explicit SpringDashpotCollision(const CollisionOptions& options);
+  /// From the parameters of spring_dashpot_collision_entry() (all set).
+  explicit SpringDashpotCollision(const core::Parameters& parameters);
   std::string name() const final { return "spring-dashpot"; }
   double range() const final { return 0.0; }
   double normal_force(const ContactInput& input) const final;
@@ -33,5 +34,8 @@ class SpringDashpotCollision final : public CollisionModel {
  private:
   double k_n_, zeta_;
 };
+
+/// Registry entry "spring-dashpot" with its parameters.
+CollisionRegistry::Entry spring_dashpot_collision_entry();
 
 }  // namespace dlm::particles

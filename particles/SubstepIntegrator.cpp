@@ -1,22 +1,32 @@
 #include "particles/SubstepIntegrator.hpp"
 
-#include <stdexcept>
-
 namespace dlm::particles {
 
-SubstepIntegrator::SubstepIntegrator(const IntegratorOptions& options)
-    : ParticleIntegrator(options) {
-  if (options.substeps < 1) {
-    throw std::invalid_argument("integrator.substeps = " + std::to_string(options.substeps) +
-                                ": must be >= 1");
-  }
+SubstepIntegrator::SubstepIntegrator(const core::Parameters& parameters,
+                                     const IntegratorOptions& options)
+    : ParticleIntegrator(options),
+      substeps_(static_cast<int>(parameters.integer("substeps"))),
+      seed_verbatim_(parameters.boolean("seed_verbatim")) {}
+
+IntegratorRegistry::Entry substep_integrator_entry() {
+  return {"substep",
+          "explicit update with K collision sub-steps (seed Eqs. 25-27)",
+          {core::integer("substeps", 10, 1, 1000000, "K collision sub-steps per step (Eq. 25)"),
+           core::boolean("seed_verbatim", false,
+                         "true = Eqs. 25-26 letter for letter (collision velocity of earlier "
+                         "sub-steps dropped, so a constant force F moves a body by F dt^2/(2MK)); "
+                         "false = that velocity is carried into later sub-steps (exact for "
+                         "constant F, converges in K)")},
+          [](const core::Parameters& p, const IntegratorOptions& o) {
+            return std::make_unique<SubstepIntegrator>(p, o);
+          }};
 }
 
 void SubstepIntegrator::advance(const ParticleSystem& system, CollisionForces& forces,
                                 const StepInput& in, StepResult& out) {
   const int n = system.n_bodies();
-  const int n_sub = options_.substeps;
-  const bool carry = !options_.seed_verbatim;
+  const int n_sub = substeps_;
+  const bool carry = !seed_verbatim_;
   const double dt = in.dt, h = dt / n_sub;
   const Eigen::Vector2d a = in.external_acceleration;
   const Eigen::Array<double, 1, Eigen::Dynamic> inv_m =

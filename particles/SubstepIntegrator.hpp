@@ -30,16 +30,22 @@ namespace dlm::particles {
 
 class SubstepIntegrator final : public ParticleIntegrator {
  public:
-  explicit SubstepIntegrator(const IntegratorOptions& options);
+  /// `parameters`: those of substep_integrator_entry() (all set).
+  SubstepIntegrator(const core::Parameters& parameters, const IntegratorOptions& options);
   std::string name() const final { return "substep"; }
 
  private:
   void advance(const ParticleSystem& system, CollisionForces& forces, const StepInput& in,
                StepResult& out) final;
 
+  int substeps_;
+  bool seed_verbatim_;
   // Scratch, reused between steps.
   Eigen::Matrix2Xd f0_, f1_, x_star_, vc_, v_, v_star_, acc_;
   Eigen::VectorXd t0_, t1_, th_star_, wc_, w_, w_star_, alpha_;
 };
+
+/// Registry entry "substep" with its parameters.
+IntegratorRegistry::Entry substep_integrator_entry();
 
 }  // namespace dlm::particles

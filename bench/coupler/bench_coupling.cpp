@@ -29,8 +29,8 @@ coupler::SceneOptions dkt() {
   s.fluid = f;
   particles::ParticleOptions p;
   p.mesh_h = 1.0 / 64;
-  p.collision.range = 1.0 / 64;
-  p.collision.force_scale = 0.3082;
+  p.collision.parameters.set("range", 1.0 / 64);
+  p.collision.parameters.set("force_scale", 0.3082);
   particles::ParticleSpec a, b;
   a.x = b.x = 1.0;
   a.y = 7.2;
@@ -51,7 +51,7 @@ coupler::SceneOptions stokes() {
   particles::ParticleOptions p;
   p.ly = f.ly;
   p.mesh_h = 1.0 / 64;
-  p.collision.range = 1.0 / 64;
+  p.collision.parameters.set("range", 1.0 / 64);
   particles::ParticleSpec b;
   b.x = 1.0;
   b.y = 3.5;

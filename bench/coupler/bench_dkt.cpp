@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
   s.fluid = f;
   particles::ParticleOptions p;
   p.mesh_h = 1.5 / inv_h;  // the seed's 1/64 for h = 1/96
-  p.collision.range = 1.5 / inv_h;
-  p.collision.force_scale = 0.3082;  // buoyant weight
+  p.collision.parameters.set("range", 1.5 / inv_h);
+  p.collision.parameters.set("force_scale", 0.3082);  // buoyant weight
   particles::ParticleSpec a, b;
   a.x = b.x = 1.0;
   a.y = 7.2;

@@ -35,7 +35,7 @@ namespace {
 int run_row(int inv_h, int threads, int n_steps, const std::string& rheology) {
   FluidOptions o;  // seed Case A defaults: 2 x 8 cm, rho 1, eta 0.01, g -981
   o.h = 1.0 / inv_h;
-  o.rheology = rheology;
+  o.rheology.name = rheology;
   o.n_threads = threads;
   const double dt = 0.01;
   const auto t0 = std::chrono::steady_clock::now();

@@ -84,14 +84,13 @@ int main() {
       return time_per_call_ms([&] { integ->step(sys, forces, in); }, min_seconds);
     };
     IntegratorOptions sub;
-    sub.substeps = 10;
+    sub.model.parameters.set("substeps", 10);
     IntegratorOptions gm;
-    gm.model = "cvode";
-    gm.linear_solver = "gmres";
-    gm.rtol = 1e-6;
-    gm.atol = 1e-9;
+    gm.model = {
+        "cvode",
+        dlm::core::Parameters{}.set("linear_solver", "gmres").set("rtol", 1e-6).set("atol", 1e-9)};
     IntegratorOptions dense = gm;
-    dense.linear_solver = "dense";
+    dense.model.parameters.set("linear_solver", "dense");
     const double t_sub = step_ms(sub, 0.3);
     const double t_gm = step_ms(gm, 0.3);
     char dense_cell[32];

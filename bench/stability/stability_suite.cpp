@@ -69,6 +69,7 @@
 
 #include "io/ConfigError.hpp"
 #include "io/SceneConfig.hpp"
+#include "particles/CollisionModel.hpp"
 
 namespace {
 
@@ -305,18 +306,22 @@ Body make_body(const dlm::particles::ParticleSpec& s) {
 ///   U_w = (c/eps_W) (rho/6) ((rho - 2 g)/rho)^3;
 /// spring-dashpot (SpringDashpotCollision.hpp): F = k delta for overlap delta = -g > 0, so
 ///   U = k delta^2 / 2 (the dashpot stores nothing).
-double contact_potential(const dlm::particles::CollisionOptions& c, double gap, double weight,
+double contact_potential(const dlm::core::ModelChoice& model, double gap, double weight,
                          bool wall) {
-  if (c.model == "glowinski") {
-    const double scale = c.force_scale > 0.0 ? c.force_scale : weight;
-    const double rho = c.range;
+  const auto& entry = dlm::particles::collision_registry().at(model.name);
+  const auto c = dlm::core::Parameters::with_defaults(entry.parameters, model.parameters);
+  if (model.name == "glowinski") {
+    const double force_scale = c.number("force_scale");
+    const double scale = force_scale > 0.0 ? force_scale : weight;
+    const double rho = c.number("range");
     const double g = wall ? 2.0 * gap : gap;
     if (g > rho) return 0.0;
     const double s = (rho - g) / rho;
-    return (scale / (wall ? c.stiffness_walls : c.stiffness_particles)) * (rho / 3.0) * s * s * s *
-           (wall ? 0.5 : 1.0);
+    return (scale / c.number(wall ? "stiffness_walls" : "stiffness_particles")) * (rho / 3.0) * s *
+           s * s * (wall ? 0.5 : 1.0);
   }
-  if (c.model == "spring-dashpot" && gap < 0.0) return 0.5 * c.spring_stiffness * gap * gap;
+  if (model.name == "spring-dashpot" && gap < 0.0)
+    return 0.5 * c.number("spring_stiffness") * gap * gap;
   return 0.0;
 }
 
@@ -625,7 +630,7 @@ CaseResult run_case(const fs::path& scene_file, const std::string& dlmfd, const 
   }
 
   // 6. SPD conformation
-  if (fluid && scene.fluid->rheology == "oldroyd-b") {
+  if (fluid && scene.fluid->rheology.name == "oldroyd-b") {
     if (conformation.empty()) {
       r.notes.push_back("conformation not in output.fields: SPD not checked");
     } else {

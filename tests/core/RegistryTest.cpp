@@ -71,6 +71,35 @@ TEST(Registry, UnknownNameListsTheValidOnes) {
   EXPECT_EQ(r.find("quadratic"), nullptr);
 }
 
+TEST(Registry, ChecksGivenValuesAgainstTheDeclarations) {
+  const auto r = make_registry();
+  // Out of range, wrong type, undeclared anywhere: refused, naming the key.
+  try {
+    r.make("linear", Parameters{}.set("slope", 0.0), 0.0);
+    FAIL() << "slope 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("test.slope"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(r.make("linear", Parameters{}.set("times", 2.5), 0.0), std::invalid_argument);
+  EXPECT_THROW(r.make("linear", Parameters{}.set("times", 9), 0.0), std::invalid_argument);
+  EXPECT_THROW(r.make("zero", Parameters{}.set("colour", 1.0), 0.0), std::invalid_argument);
+  // A key another entry declares is ignored (the scene reader warns about it).
+  EXPECT_DOUBLE_EQ(r.make("zero", Parameters{}.set("slope", 50.0), 0.0)->value(1.0), 0.0);
+}
+
+TEST(Parameters, ValidateListsAndChoices) {
+  const std::vector<ParameterSpec> specs = {
+      choice("mode", "a", {{"a", "first"}, {"b", "second"}}, "m"),
+      number_list("xy", 6, -10, 10, "cm", "vertices")};
+  EXPECT_NO_THROW(validate(specs, Parameters{}.set("mode", "b"), ""));
+  EXPECT_THROW(validate(specs, Parameters{}.set("mode", "c"), ""), std::invalid_argument);
+  EXPECT_NO_THROW(validate(specs, Parameters{}.set("xy", std::vector<double>(6, 1.0)), ""));
+  EXPECT_THROW(validate(specs, Parameters{}.set("xy", std::vector<double>(5, 1.0)), ""),
+               std::invalid_argument);  // too short
+  EXPECT_THROW(validate(specs, Parameters{}.set("xy", std::vector<double>(6, 11.0)), ""),
+               std::invalid_argument);  // out of range
+}
+
 TEST(Registry, RejectsAnEntryNamedTwice) {
   using R = Registry<Law>;
   EXPECT_THROW(R("law", "k",

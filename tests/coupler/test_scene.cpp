@@ -28,8 +28,8 @@ coupler::SceneOptions channel(double h, double hp, double end) {
   p.lx = 2.0;
   p.ly = 4.0;
   p.mesh_h = hp;
-  p.collision.range = hp;
-  p.collision.force_scale = 0.3082;
+  p.collision.parameters.set("range", hp);
+  p.collision.parameters.set("force_scale", 0.3082);
   particles::ParticleSpec b;
   b.x = 1.0;
   b.y = 3.0;
@@ -127,7 +127,7 @@ TEST(Scene, NeutralDiskInCouetteRotatesAtHalfTheShearRateAndStaysAtMidGap) {
   p.lx = 6.0;
   p.ly = 1.0;
   p.mesh_h = 1.0 / 32;
-  p.collision.range = 1.0 / 32;
+  p.collision.parameters.set("range", 1.0 / 32);
   particles::ParticleSpec b;
   b.x = 1.5;
   b.y = 0.5;
@@ -197,7 +197,7 @@ TEST(Scene, OldroydBStressIsZeroInsideTheBodyAndAbsentForNewtonian) {
   coupler::Scene newtonian(s);
   EXPECT_EQ(newtonian.fluid().state().rheology.size(), 0u);  // no viscoelastic storage at all
   EXPECT_EQ(newtonian.fluid().rheology().memory_bytes(), 0u);
-  s.fluid->rheology = "oldroyd-b";
+  s.fluid->rheology.name = "oldroyd-b";
   s.fluid->viscosity = 0.3;
   coupler::Scene scene(s);
   const auto listed = [&](const std::string& line) {
@@ -249,7 +249,7 @@ double stokes_settling_speed(const std::string& coupling, double alpha, double d
   p.lx = 1.0;
   p.ly = 3.0;
   p.mesh_h = 1.5 / n;
-  p.collision.range = 1.5 / n;
+  p.collision.parameters.set("range", 1.5 / n);
   particles::ParticleSpec b;
   b.x = 0.5;
   b.y = 1.5;

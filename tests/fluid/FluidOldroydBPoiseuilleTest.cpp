@@ -162,9 +162,9 @@ Errors run(const Channel& c, int n, double dt, double t_end) {
   o.h = c.h_channel / n;
   o.density = c.rho;
   o.viscosity = c.eta;
-  o.viscosity_ratio = c.beta_r;
-  o.relaxation_time = c.lambda;
-  o.rheology = "oldroyd-b";
+  o.rheology.parameters.set("viscosity_ratio", c.beta_r);
+  o.rheology.parameters.set("relaxation_time", c.lambda);
+  o.rheology.name = "oldroyd-b";
   o.gravity = {c.g, 0.0};
   o.solver_tol = 1e-12;
   o.n_threads = 1;

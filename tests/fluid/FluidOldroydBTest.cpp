@@ -33,8 +33,8 @@ FluidOptions couette(double lambda, double u_top, int n, double eta, double rho,
   o.gravity = {0.0, 0.0};
   o.solver_tol = 1e-12;
   o.n_threads = 1;  // small mesh
-  o.rheology = "oldroyd-b";
-  o.relaxation_time = lambda;
+  o.rheology.name = "oldroyd-b";
+  o.rheology.parameters.set("relaxation_time", lambda);
   o.walls[static_cast<int>(Side::top)] = {u_top, 0.0, "uniform"};
   o.walls[static_cast<int>(Side::left)] = {u_top, 0.0, "linear"};
   o.walls[static_cast<int>(Side::right)] = {u_top, 0.0, "linear"};
@@ -76,7 +76,7 @@ StartUp run(const FluidOptions& o, double dt, double t_end, double t_check, doub
   }
   const auto& m = model(s);
   const double gamma = o.walls[static_cast<int>(Side::top)].u / H;
-  const double lambda = o.relaxation_time;
+  const double lambda = o.rheology.parameters.number("relaxation_time");
   const int c = centre_node(s);
   StartUp r;
   const int steps = static_cast<int>(std::lround(t_end / dt));
@@ -219,7 +219,7 @@ TEST(OldroydB, NewtonianAllocatesNoStressField) {
   EXPECT_EQ(s.rheology().n_state_values(), 0u);
   EXPECT_TRUE(s.state().rheology.empty());
   EXPECT_EQ(s.rheology().memory_bytes(), 0u);
-  o.rheology = "oldroyd-b";
+  o.rheology.name = "oldroyd-b";
   FluidSolver v(o, 0.01);
   EXPECT_EQ(v.rheology().n_state_values(), 3u * v.mesh().n_nodes());
   // the conformation field is counted in the solver's memory and in the estimate
@@ -230,18 +230,18 @@ TEST(OldroydB, NewtonianAllocatesNoStressField) {
 
 TEST(OldroydB, RegistryAndOptionChecks) {
   bool found = false;
-  for (const auto& e : rheology_registry()) found = found || e.first == "oldroyd-b";
+  for (const auto& e : rheology_registry().entries()) found = found || e.name == "oldroyd-b";
   EXPECT_TRUE(found);
   FluidOptions o;
-  o.rheology = "oldroyd-b";
-  o.relaxation_time = 0.0;
+  o.rheology.name = "oldroyd-b";
+  o.rheology.parameters.set("relaxation_time", 0.0);
   EXPECT_THROW(make_rheology(o), std::invalid_argument);
-  o.relaxation_time = 3.0;
-  o.viscosity_ratio = 0.0;
+  o.rheology.parameters.set("relaxation_time", 3.0);
+  o.rheology.parameters.set("viscosity_ratio", 0.0);
   EXPECT_THROW(make_rheology(o), std::invalid_argument);
-  o.viscosity_ratio = 1.5;
+  o.rheology.parameters.set("viscosity_ratio", 1.5);
   EXPECT_THROW(make_rheology(o), std::invalid_argument);
-  o.viscosity_ratio = 1.0;  // pure solvent is allowed: eta_p = 0
+  o.rheology.parameters.set("viscosity_ratio", 1.0);  // pure solvent is allowed: eta_p = 0
   EXPECT_NO_THROW(make_rheology(o));
 }
 

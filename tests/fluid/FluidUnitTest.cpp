@@ -172,7 +172,8 @@ TEST(FluidSolver, SampleReproducesLinearFields) {
 TEST(Advection, TransportIsExactForLinearFieldsAndUniformFlow) {
   const StructuredMesh v(1.0, 1.0, 1.0 / 16), p(1.0, 1.0, 1.0 / 8);
   const double dt = 0.1, c = 0.7;  // Courant 0.7 * 0.1 * 16 = 1.12
-  for (const auto& [name, description] : advection_registry()) {
+  for (const auto& entry : advection_registry().entries()) {
+    const std::string& name = entry.name;
     const auto scheme = make_advection_scheme(name, v, p);
     EXPECT_EQ(scheme->name(), name);
     // Transported field f = x + 2 y carried by a uniform velocity: not possible with one field
@@ -228,15 +229,15 @@ TEST(Advection, MacroElementInterpolationIsQuadratic) {
 }
 
 TEST(Registries, RheologyAndNamesThrowListingValidOnes) {
-  const auto r = rheology_registry();
+  const auto& r = rheology_registry().entries();
   ASSERT_FALSE(r.empty());
-  EXPECT_EQ(r[0].first, "newtonian");
+  EXPECT_EQ(r[0].name, "newtonian");
   FluidOptions o = small_box();
   const auto model = make_rheology(o);
   EXPECT_EQ(model->name(), "newtonian");
   EXPECT_EQ(model->n_state_values(), 0u);  // a Newtonian run allocates no stress field
   EXPECT_DOUBLE_EQ(model->implicit_viscosity(), 0.01);
-  o.rheology = "bingham";
+  o.rheology.name = "bingham";
   try {
     make_rheology(o);
     FAIL() << "unknown rheology accepted";

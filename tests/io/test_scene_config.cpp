@@ -34,7 +34,7 @@ TEST(SceneConfig, DefaultsAreFilledAndDrySceneHasNoFluid) {
   EXPECT_DOUBLE_EQ(p.bodies[0].density, 1.01);
   EXPECT_DOUBLE_EQ(p.lx, 1.0);
   EXPECT_DOUBLE_EQ(p.gravity[1], -981.0);
-  EXPECT_EQ(p.collision.model, "glowinski");
+  EXPECT_EQ(p.collision.name, "glowinski");
   EXPECT_TRUE(c.output.fields.empty());  // no fluid, no fields
   // The resolved scene lists defaults it did not get.
   EXPECT_NE(c.resolved_json.find("\"stiffness_walls\""), std::string::npos);
@@ -102,8 +102,35 @@ TEST(SceneConfig, OverridesReplaceAndAddKeys) {
                               "particles.integrator.model=cvode", "name=other"});
   EXPECT_DOUBLE_EQ(c.scene.time.dt, 0.005);
   EXPECT_DOUBLE_EQ(c.scene.particles->bodies[0].radius, 0.2);
-  EXPECT_EQ(c.scene.particles->integrator.model, "cvode");
+  EXPECT_EQ(c.scene.particles->integrator.model.name, "cvode");
   EXPECT_EQ(c.scene.name, "other");
+}
+
+TEST(SceneConfig, ModelParametersAreReadThroughTheRegistry) {
+  // The chosen model's own keys, with its defaults; a key of another model is accepted with a
+  // warning and has no effect; a key no model declares is refused.
+  const auto c =
+      parse_scene(kDry, "t.json",
+                  {"particles.collision.model=spring-dashpot",
+                   "particles.collision.restitution=0.5", "particles.collision.range=0.02"});
+  const auto& co = c.scene.particles->collision;
+  EXPECT_EQ(co.name, "spring-dashpot");
+  EXPECT_DOUBLE_EQ(co.parameters.number("restitution"), 0.5);
+  EXPECT_DOUBLE_EQ(co.parameters.number("spring_stiffness"), 1e5);  // its default
+  EXPECT_FALSE(co.parameters.has("range"));                         // glowinski's, ignored
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_NE(c.warnings[0].find("/particles/collision/range belongs to "
+                               "/particles/collision/model \"glowinski\""),
+            std::string::npos)
+      << c.warnings[0];
+  EXPECT_EQ(c.resolved_json.find("\"range\""), std::string::npos);
+  EXPECT_THROW(parse_scene(kDry, "t.json", {"particles.collision.stiffnes=1"}), ConfigError);
+  const auto w = parse_scene(kDry, "t.json", {"particles.collision.restitution=2"});
+  EXPECT_EQ(w.warnings.size(), 1u);  // not range-checked: it belongs to a model not chosen
+  EXPECT_THROW(parse_scene(kDry, "t.json",
+                           {"particles.collision.model=spring-dashpot",
+                            "particles.collision.restitution=2"}),
+               ConfigError);  // the chosen model's key is range-checked: (0, 1]
 }
 
 TEST(SceneConfig, OverrideWithoutEqualsIsRejected) {

@@ -41,19 +41,18 @@ ParticleSpec ellipse(double x, double y, double a, double b, double theta) {
 }
 
 TEST(CollisionModel, RegistryAndFactory) {
-  const auto models = collision_models();
+  const auto& models = collision_registry().entries();
   ASSERT_EQ(models.size(), 3u);
   EXPECT_EQ(models[0].name, "glowinski");
   EXPECT_EQ(models[1].name, "spring-dashpot");
   EXPECT_EQ(models[2].name, "none");
   for (const auto& m : models) {
-    CollisionOptions o;
-    o.model = m.name;
-    EXPECT_EQ(make_collision_model(o)->name(), m.name);
+    const auto model = make_collision_model({m.name, {}});
+    EXPECT_EQ(model->name(), m.name);
+    EXPECT_EQ(model->has_forces(), m.info.has_forces);
     EXPECT_FALSE(m.description.empty());
   }
-  CollisionOptions bad;
-  bad.model = "hertz";
+  core::ModelChoice bad{"hertz", {}};
   try {
     make_collision_model(bad);
     FAIL();
@@ -62,18 +61,18 @@ TEST(CollisionModel, RegistryAndFactory) {
     EXPECT_NE(msg.find("hertz"), std::string::npos);
     EXPECT_NE(msg.find("\"glowinski\", \"spring-dashpot\", \"none\""), std::string::npos);
   }
-  bad.model = "spring-dashpot";
-  bad.restitution = 1.5;
+  bad.name = "spring-dashpot";
+  bad.parameters.set("restitution", 1.5);
   EXPECT_THROW(make_collision_model(bad), std::invalid_argument);
 }
 
 TEST(CollisionModel, GlowinskiFormula) {
-  CollisionOptions o;
-  o.range = 0.02;
-  o.stiffness_particles = 1e-4;
-  o.stiffness_walls = 0.5e-4;
-  o.force_scale = 3.0;
-  const GlowinskiCollision g(o);
+  const auto model = make_collision_model({"glowinski", core::Parameters{}
+                                                            .set("range", 0.02)
+                                                            .set("stiffness_particles", 1e-4)
+                                                            .set("stiffness_walls", 0.5e-4)
+                                                            .set("force_scale", 3.0)});
+  const CollisionModel& g = *model;
   Contact c;
   c.gap = 0.005;
   // F = (c/eps_P) ((R_i + R_j + rho - d_ij)/rho)^2 with d_ij - R_i - R_j = gap.
@@ -135,7 +134,7 @@ TEST(CollisionForces, EllipseTorqueAtWall) {
 
 TEST(CollisionForces, EllipsePairTorqueAndMomentum) {
   ParticleOptions o;
-  o.collision.range = 0.2;  // the pair is about 0.05 apart
+  o.collision.parameters.set("range", 0.2);  // the pair is about 0.05 apart
   o.bodies = {ellipse(1.0, 1.0, 0.2, 0.08, 0.4), ellipse(1.3, 1.1, 0.2, 0.08, -0.9)};
   ParticleSystem sys(o);
   auto model = make_collision_model(o.collision);
@@ -159,7 +158,7 @@ TEST(CollisionForces, CellListEqualsBruteForceFor1000RandomBodies) {
   ParticleOptions o;
   o.lx = 4.0;
   o.ly = 4.0;
-  o.collision.range = 0.02;
+  o.collision.parameters.set("range", 0.02);
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> ux(0.1, 3.9), ur(0.02, 0.05), ua(0.0, 6.28), uv(-5.0, 5.0);
   for (int k = 0; k < 1000; ++k) {
@@ -170,7 +169,7 @@ TEST(CollisionForces, CellListEqualsBruteForceFor1000RandomBodies) {
     }
   }
   for (const std::string name : {"glowinski", "spring-dashpot"}) {
-    o.collision.model = name;
+    o.collision.name = name;
     ParticleSystem sys(o);
     auto model = make_collision_model(o.collision);
     CollisionForces cells(sys, *model, true), brute(sys, *model, false);
@@ -196,7 +195,7 @@ TEST(CollisionForces, ReusedPairListAndThreadsEqualBruteForceAfterMoves) {
   ParticleOptions o;
   o.lx = 6.0;
   o.ly = 6.0;
-  o.collision.range = 0.02;
+  o.collision.parameters.set("range", 0.02);
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> ux(0.2, 5.8), ur(0.02, 0.05), ua(0.0, 6.28), uv(-5.0, 5.0),
       jump(-0.002, 0.002), big(-0.05, 0.05);
@@ -207,7 +206,7 @@ TEST(CollisionForces, ReusedPairListAndThreadsEqualBruteForceAfterMoves) {
       o.bodies.push_back(disk(ux(rng), ux(rng), ur(rng), uv(rng), uv(rng)));
     }
   }
-  o.collision.model = "spring-dashpot";
+  o.collision.name = "spring-dashpot";
   ParticleSystem sys(o);
   auto model = make_collision_model(o.collision);
   CollisionForces cells(sys, *model, true), brute(sys, *model, false);

@@ -50,9 +50,9 @@ class PairCollision : public ::testing::TestWithParam<std::string> {};
 TEST_P(PairCollision, HeadOnGlowinski) {
   ParticleOptions o;
   o.gravity = {0.0, -981.0};  // sets the force scale; both bodies fall identically
-  o.integrator.model = GetParam();
-  o.integrator.substeps = 20;
-  o.collision.range = 0.02;
+  o.integrator.model.name = GetParam();
+  o.integrator.model.parameters.set("substeps", 20);
+  o.collision.parameters.set("range", 0.02);
   o.bodies = {disk(0.8, 6.0, 0.1, 5.0, 0.0), disk(1.2, 6.0, 0.1, -5.0, 0.0)};
   ParticleSystem sys(o);
   const double gap = collide_pair(sys, 2e-4, 300);
@@ -70,11 +70,11 @@ TEST_P(PairCollision, HeadOnGlowinski) {
 TEST_P(PairCollision, ObliqueSpringDashpot) {
   ParticleOptions o;
   o.gravity = {0.0, 0.0};
-  o.integrator.model = GetParam();
-  o.integrator.substeps = 20;
-  o.collision.model = "spring-dashpot";
-  o.collision.spring_stiffness = 1e5;
-  o.collision.restitution = 0.8;
+  o.integrator.model.name = GetParam();
+  o.integrator.model.parameters.set("substeps", 20);
+  o.collision.name = "spring-dashpot";
+  o.collision.parameters.set("spring_stiffness", 1e5);
+  o.collision.parameters.set("restitution", 0.8);
   o.bodies = {disk(0.8, 4.0, 0.1, 5.0, 1.0), disk(1.2, 4.05, 0.12, -3.0, -0.5)};
   ParticleSystem sys(o);
   const double gap = collide_pair(sys, 2e-4, 400);
@@ -92,11 +92,11 @@ INSTANTIATE_TEST_SUITE_P(Both, PairCollision, ::testing::Values("substep", "cvod
 double measured_restitution(const std::string& integrator, double e, int substeps, double dt) {
   ParticleOptions o;
   o.gravity = {0.0, 0.0};
-  o.integrator.model = integrator;
-  o.integrator.substeps = substeps;
-  o.collision.model = "spring-dashpot";
-  o.collision.spring_stiffness = 1e5;
-  o.collision.restitution = e;
+  o.integrator.model.name = integrator;
+  o.integrator.model.parameters.set("substeps", substeps);
+  o.collision.name = "spring-dashpot";
+  o.collision.parameters.set("spring_stiffness", 1e5);
+  o.collision.parameters.set("restitution", e);
   o.bodies = {disk(0.85, 4.0, 0.1, 2.0, 0.0), disk(1.15, 4.0, 0.1, -2.0, 0.0)};
   ParticleSystem sys(o);
   DryDynamics dry(sys);
@@ -117,9 +117,9 @@ TEST(SpringDashpot, RestitutionMatchesTheSetValue) {
 TEST(SpringDashpot, WallRebound) {
   ParticleOptions o;
   o.gravity = {0.0, 0.0};
-  o.integrator.substeps = 20;
-  o.collision.model = "spring-dashpot";
-  o.collision.restitution = 0.7;
+  o.integrator.model.parameters.set("substeps", 20);
+  o.collision.name = "spring-dashpot";
+  o.collision.parameters.set("restitution", 0.7);
   o.bodies = {disk(1.0, 0.15, 0.1, 0.0, -3.0)};
   ParticleSystem sys(o);
   DryDynamics dry(sys);
@@ -134,8 +134,8 @@ TEST(SpringDashpot, WallRebound) {
 
 TEST(Glowinski, WallReboundUnderGravityStaysOutOfTheWall) {
   ParticleOptions o;
-  o.integrator.substeps = 50;
-  o.collision.range = 0.02;
+  o.integrator.model.parameters.set("substeps", 50);
+  o.collision.parameters.set("range", 0.02);
   o.bodies = {disk(1.0, 0.3, 0.1, 0.0, 0.0)};
   ParticleSystem sys(o);
   DryDynamics dry(sys);
@@ -156,7 +156,7 @@ TEST(Glowinski, WallReboundUnderGravityStaysOutOfTheWall) {
 
 TEST(DryDynamics, LeavingTheBoxIsAFailureNamingTheParticle) {
   ParticleOptions o;
-  o.collision.model = "none";
+  o.collision.name = "none";
   o.bodies = {disk(1.0, 4.0, 0.1, 0.0, 0.0), disk(1.0, 0.2, 0.1, 0.0, -50.0)};
   ParticleSystem sys(o);
   DryDynamics dry(sys);
@@ -198,7 +198,7 @@ ParticleOptions random_scene(int n, std::uint32_t seed) {
 TEST(DryDynamics, DeterministicBitForBit) {
   auto run = [] {
     ParticleOptions o = random_scene(100, 3);
-    o.collision.range = 0.01;
+    o.collision.parameters.set("range", 0.01);
     ParticleSystem sys(o);
     DryDynamics dry(sys);
     for (int n = 0; n < 100; ++n) dry.step(5e-4);
@@ -240,10 +240,10 @@ TEST(MemoryEstimate, GrowsWithTheSceneAndCoversTheDenseJacobian) {
   const std::size_t s = estimate_memory_bytes(small), b = estimate_memory_bytes(big);
   EXPECT_GT(b, 50 * s / 10);
   EXPECT_GT(s, 10u * 16u * sizeof(double));
-  big.integrator.model = "cvode";
+  big.integrator.model.name = "cvode";
   const double jac = 2.0 * 6000.0 * 6000.0 * sizeof(double);
   EXPECT_GT(static_cast<double>(estimate_memory_bytes(big)), jac);
-  big.integrator.linear_solver = "gmres";
+  big.integrator.model.parameters.set("linear_solver", "gmres");
   EXPECT_LT(static_cast<double>(estimate_memory_bytes(big)), jac / 50);
 }
 

@@ -53,21 +53,20 @@ class Throwing final : public CollisionModel {
 
 IntegratorOptions integrator(const std::string& name, int k = 10) {
   IntegratorOptions o;
-  o.model = name;
-  o.substeps = k;
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
+  o.model.name = name;
+  if (name == "substep") o.model.parameters.set("substeps", k);
+  if (name == "cvode") o.model.parameters.set("rtol", 1e-10).set("atol", 1e-12);
   return o;
 }
 
 TEST(ParticleIntegrator, RegistryAndFactory) {
-  const auto all = particle_integrators();
+  const auto& all = integrator_registry().entries();
   ASSERT_EQ(all.size(), 2u);
   EXPECT_EQ(all[0].name, "substep");
   EXPECT_EQ(all[1].name, "cvode");
   EXPECT_EQ(make_particle_integrator(integrator("cvode"))->name(), "cvode");
   IntegratorOptions bad;
-  bad.model = "rk4";
+  bad.model.name = "rk4";
   try {
     make_particle_integrator(bad);
     FAIL();
@@ -98,7 +97,7 @@ TEST_P(IntegratorExactness, FreeFlightAndConstantForces) {
 
   // 1. Free flight, no external force: X + Vbar dt, A_c = 0.
   {
-    auto none = make_collision_model(CollisionOptions{.model = "none"});
+    auto none = make_collision_model({"none", {}});
     CollisionForces forces(sys, *none);
     const StepResult r = integ->step(
         sys, forces, StepInput{0.0, 0, dt, sys.positions(), sys.angles(), u, u_prev, w, w_prev});
@@ -109,7 +108,7 @@ TEST_P(IntegratorExactness, FreeFlightAndConstantForces) {
   }
   // 2. Constant external acceleration (dry gravity): X + Vbar dt + g dt^2/2, A_c = 0.
   {
-    auto none = make_collision_model(CollisionOptions{.model = "none"});
+    auto none = make_collision_model({"none", {}});
     CollisionForces forces(sys, *none);
     StepInput in{0.0, 0, dt, sys.positions(), sys.angles(), u, u_prev, w, w_prev};
     in.external_acceleration = {0.0, -981.0};
@@ -147,7 +146,7 @@ TEST(SubstepIntegrator, SeedVerbatimDividesAConstantForceByK) {
   CollisionForces forces(sys, lift);
   for (int k : {1, 4, 10}) {
     IntegratorOptions io = integrator("substep", k);
-    io.seed_verbatim = true;
+    io.model.parameters.set("seed_verbatim", true);
     auto integ = make_particle_integrator(io);
     const double dt = 0.01;
     const StepResult r = integ->step(
@@ -165,10 +164,10 @@ TEST(SubstepIntegrator, SeedVerbatimDividesAConstantForceByK) {
 ParticleOptions stiff_pair() {
   ParticleOptions o;
   o.gravity = {0.0, 0.0};
-  o.collision.model = "glowinski";
-  o.collision.range = 0.02;
-  o.collision.stiffness_particles = 1e-6;
-  o.collision.force_scale = 0.0314159 * 981.0;  // weight scale (gravity is off)
+  o.collision.name = "glowinski";
+  o.collision.parameters.set("range", 0.02);
+  o.collision.parameters.set("stiffness_particles", 1e-6);
+  o.collision.parameters.set("force_scale", 0.0314159 * 981.0);  // weight scale (gravity is off)
   ParticleSpec a = body("disk", 0.85, 4.0, 10.0, 0.0), b = body("disk", 1.15, 4.0, -10.0, 0.0);
   a.density = b.density = 1.0;
   a.omega = b.omega = 0.0;
@@ -254,14 +253,14 @@ TEST(CvodeIntegrator, ExceptionInRightHandSideIsRethrownAfterCvode) {
                sys.angular_velocities()};
   EXPECT_THROW(integ->step(sys, forces, in), std::logic_error);
   // Usable again afterwards.
-  auto none = make_collision_model(CollisionOptions{.model = "none"});
+  auto none = make_collision_model({"none", {}});
   CollisionForces free_forces(sys, *none);
   EXPECT_NO_THROW(integ->step(sys, free_forces, in));
 }
 
 TEST(CvodeIntegrator, GmresMatchesDense) {
   IntegratorOptions dense = integrator("cvode"), gmres = integrator("cvode");
-  gmres.linear_solver = "gmres";
+  gmres.model.parameters.set("linear_solver", "gmres");
   const Eigen::Matrix2Xd u_d = run_pair(dense, 1e-3, 20), u_g = run_pair(gmres, 1e-3, 20);
   EXPECT_LT((u_d - u_g).norm(), 1e-4);
 }
