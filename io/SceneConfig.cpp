@@ -110,7 +110,7 @@ void read_body_file(JsonReader& r, const std::string& name, const std::string& s
     std::string c;
     while (std::getline(ss, c, ',')) cols.push_back(c.substr(0, c.find_last_not_of(" \r") + 1));
   }
-  ReadContext ctx{p.string(), false, {}};
+  ReadContext ctx{p.string(), false, {}, {}};
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
@@ -295,7 +295,7 @@ SceneConfig parse_scene(const std::string& text, const std::string& file,
   SceneConfig c;
   c.file = file;
   c.scene.name = std::filesystem::path(file).stem().string();
-  ReadContext ctx{file, false, {}};
+  ReadContext ctx{file, false, {}, {}};
   Json resolved = Json::object();
   read_scene(JsonReader(ctx, &root, "", &resolved), c);
   c.warnings = ctx.warnings;
@@ -320,7 +320,7 @@ SceneConfig load_scene(const std::string& file, const std::vector<std::string>& 
 std::string config_reference_markdown() {
   SceneConfig c;
   c.scene.name = "<file name>";
-  ReadContext ctx{"(reference)", true, {}};
+  ReadContext ctx{"(reference)", true, {}, {}};
   Json resolved = Json::object();
   read_scene(JsonReader(ctx, nullptr, "", &resolved), c);
   std::string md =

@@ -369,7 +369,7 @@ StudyConfig load_study(const std::string& file) {
   s.text = ss.str();
   s.name = fs::path(file).stem().string();
   const Json root = parse_json_object(s.text, file, "a study");
-  ReadContext ctx{file, false, {}};
+  ReadContext ctx{file, false, {}, {}};
   Json resolved = Json::object();
   std::vector<std::pair<std::string, std::string>> base, reference_overrides;
   std::vector<std::vector<std::vector<std::pair<std::string, std::string>>>> runs;
@@ -458,7 +458,7 @@ StudyConfig load_study(const std::string& file) {
 
 std::string study_reference_markdown() {
   StudyConfig s;
-  ReadContext ctx{"(reference)", true, {}};
+  ReadContext ctx{"(reference)", true, {}, {}};
   Json resolved = Json::object();
   std::vector<std::pair<std::string, std::string>> base, ref;
   std::vector<std::vector<std::vector<std::pair<std::string, std::string>>>> runs;
