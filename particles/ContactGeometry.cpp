@@ -1,11 +1,14 @@
 #include "particles/ContactGeometry.hpp"
 
 #include "particles/Disk.hpp"
-#include "particles/Ellipse.hpp"
+#include "particles/Polygon.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <vector>
 
 namespace dlm::particles {
 
@@ -42,15 +45,27 @@ Contact disk_disk(const Shape& si, const Pose& pi, const Shape& sj, const Pose& 
   return c;
 }
 
+// The unit normal at the boundary point q of a shape, pointing out of it, seen from the point p
+// at signed distance sd: along p - q (reversed when p is inside), which is the true contact
+// direction at a corner too; the shape's outward normal at q when p lies on the boundary.
+Eigen::Vector2d normal_towards(const Shape& s, const Eigen::Vector2d& q, const Eigen::Vector2d& p,
+                               double sd) {
+  const Eigen::Vector2d d = p - q;
+  const double len = d.norm();
+  if (!(len > 1e-12 * s.bounding_radius())) return s.outward_normal(q);
+  return (sd < 0.0 ? -d : d) / len;
+}
+
 // Body i is a general convex shape, j a disk: distance from the disk centre to i's boundary.
 Contact shape_disk(const Shape& si, const Pose& pi, const Shape& sj, const Pose& pj) {
   const double rj = static_cast<const Disk&>(sj).radius();
   const Eigen::Matrix2d rot = rotation(pi.theta);
   const Eigen::Vector2d c_body = rot.transpose() * (pj.x - pi.x);
   const Eigen::Vector2d q_body = si.closest_boundary_point(c_body);
+  const double sd = si.signed_distance(c_body);
   Contact c;
-  c.normal = rot * si.outward_normal(q_body);  // from i to j, inside or outside
-  c.gap = si.signed_distance(c_body) - rj;
+  c.normal = rot * normal_towards(si, q_body, c_body, sd);  // from i to j, inside or outside
+  c.gap = sd - rj;
   c.point_i = pi.x + rot * q_body;
   c.point_j = pj.x - rj * c.normal;
   return c;
@@ -117,7 +132,7 @@ Contact contact_from_boundary(const Shape& si, const Pose& pi, const Shape& sj, 
   const Eigen::Vector2d p_in_j = rj.transpose() * (p_world - pj.x);
   const Eigen::Vector2d q_in_j = sj.closest_boundary_point(p_in_j);
   Contact c;
-  c.normal = -(rj * sj.outward_normal(q_in_j));  // from i to j
+  c.normal = -(rj * normal_towards(sj, q_in_j, p_in_j, m.gap));  // from i to j
   c.gap = m.gap;
   c.point_i = p_world;
   c.point_j = pj.x + rj * q_in_j;
@@ -132,11 +147,110 @@ Contact convex_convex(const Shape& si, const Pose& pi, const Shape& sj, const Po
   return contact_from_boundary(si, pi, sj, pj, m_ij);
 }
 
-// Dispatch table [kind_i][kind_j] (ShapeKind order: disk, ellipse).
-constexpr std::array<std::array<CollideFn, n_shape_kinds>, n_shape_kinds> table{{
-    {{&disk_disk, &disk_shape}},
-    {{&shape_disk, &convex_convex}},
-}};
+using Vertices = std::vector<Eigen::Vector2d>;
+
+Vertices world_vertices(const Shape& s, const Pose& p) {
+  const Eigen::Matrix2d rot = rotation(p.theta);
+  Vertices w;
+  for (const auto& v : static_cast<const Polygon&>(s).vertices()) w.push_back(p.x + rot * v);
+  return w;
+}
+
+Eigen::Vector2d outward_edge_normal(const Vertices& v, std::size_t k) {
+  const Eigen::Vector2d e = v[(k + 1) % v.size()] - v[k];
+  return Eigen::Vector2d(e.y(), -e.x()).normalized();
+}
+
+// Separating-axis test over the edge normals of a: the largest separation
+// max_k min_{w in b} n_k.(w - a_k) (> 0: b lies beyond the line of edge k), the normal n_k and
+// b's vertex deepest along it.
+struct Axis {
+  double separation = -std::numeric_limits<double>::infinity();
+  Eigen::Vector2d normal{1.0, 0.0};
+  Eigen::Vector2d deepest{0.0, 0.0};
+};
+
+Axis best_axis(const Vertices& a, const Vertices& b) {
+  Axis best;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Eigen::Vector2d n = outward_edge_normal(a, k);
+    std::size_t m = 0;
+    for (std::size_t l = 1; l < b.size(); ++l) {
+      if (n.dot(b[l]) < n.dot(b[m])) m = l;
+    }
+    const double sep = n.dot(b[m] - a[k]);
+    if (sep > best.separation) best = {sep, n, b[m]};
+  }
+  return best;
+}
+
+Eigen::Vector2d closest_on_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                   const Eigen::Vector2d& p) {
+  const Eigen::Vector2d e = b - a;
+  const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+  return a + t * e;
+}
+
+// Closest pair between the vertices of a and the edges of b; keeps it in c (point_i on a when
+// a_is_i) if nearer than c.gap.
+void closest_vertex_edge(const Vertices& a, const Vertices& b, bool a_is_i, Contact& c) {
+  for (const auto& v : a) {
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      const Eigen::Vector2d q = closest_on_segment(b[k], b[(k + 1) % b.size()], v);
+      const double d = (v - q).norm();
+      if (d >= c.gap) continue;
+      c.gap = d;
+      c.point_i = a_is_i ? v : q;
+      c.point_j = a_is_i ? q : v;
+    }
+  }
+}
+
+// Exact polygon-polygon contact. Separated (some edge normal separates, the separating-axis
+// theorem): the distance is the smallest vertex-edge distance of either polygon to the other.
+// Overlapping: the penetration depth is the smallest overlap along the edge normals of both
+// polygons (for convex polygons the minimum translation distance is along one of them, the
+// edge normals of their Minkowski difference), gap = -depth.
+Contact polygon_polygon(const Shape& si, const Pose& pi, const Shape& sj, const Pose& pj) {
+  const Vertices a = world_vertices(si, pi), b = world_vertices(sj, pj);
+  const Axis axis_i = best_axis(a, b), axis_j = best_axis(b, a);
+  Contact c;
+  if (std::max(axis_i.separation, axis_j.separation) > 0.0) {
+    c.gap = std::numeric_limits<double>::infinity();
+    closest_vertex_edge(a, b, true, c);
+    closest_vertex_edge(b, a, false, c);
+    c.normal = (c.point_j - c.point_i) / c.gap;
+  } else if (axis_i.separation >= axis_j.separation) {  // overlap least along an edge of i
+    c.gap = axis_i.separation;
+    c.normal = axis_i.normal;
+    c.point_j = axis_i.deepest;
+    c.point_i = c.point_j - c.gap * c.normal;
+  } else {  // along an edge of j
+    c.gap = axis_j.separation;
+    c.normal = -axis_j.normal;
+    c.point_i = axis_j.deepest;
+    c.point_j = c.point_i + c.gap * c.normal;
+  }
+  return c;
+}
+
+// Dispatch table [kind_i][kind_j]: the generic closest-point routine for every pair, then the
+// specialised rows (disk-anything: the distance from the disk centre; polygon-polygon: exact).
+constexpr std::array<std::array<CollideFn, n_shape_kinds>, n_shape_kinds> make_table() {
+  std::array<std::array<CollideFn, n_shape_kinds>, n_shape_kinds> t{};
+  for (auto& row : t) row.fill(&convex_convex);
+  constexpr int disk = static_cast<int>(ShapeKind::disk);
+  constexpr int polygon = static_cast<int>(ShapeKind::polygon);
+  for (int k = 0; k < n_shape_kinds; ++k) {
+    t[k][disk] = &shape_disk;
+    t[disk][k] = &disk_shape;
+  }
+  t[disk][disk] = &disk_disk;
+  t[polygon][polygon] = &polygon_polygon;
+  return t;
+}
+
+constexpr auto table = make_table();
 
 }  // namespace
 
@@ -144,6 +258,11 @@ Contact collide(const Shape& shape_i, const Pose& pose_i, const Shape& shape_j,
                 const Pose& pose_j) {
   return table[static_cast<int>(shape_i.kind())][static_cast<int>(shape_j.kind())](shape_i, pose_i,
                                                                                    shape_j, pose_j);
+}
+
+Contact collide_generic(const Shape& shape_i, const Pose& pose_i, const Shape& shape_j,
+                        const Pose& pose_j) {
+  return convex_convex(shape_i, pose_i, shape_j, pose_j);
 }
 
 Contact collide_wall(const Shape& shape_i, const Pose& pose_i, Wall wall, double lx, double ly) {

@@ -2,8 +2,9 @@
 /// \file Shape.hpp
 /// The geometry of one rigid body in its body frame (origin = centre of mass, x axis = the
 /// body's reference direction). Pure geometry: no pose, no state; a body's pose (X, theta) lives
-/// in ParticleSystem. A new shape (polygon) is one new file deriving from Shape plus its rows in
-/// the ContactGeometry dispatch table.
+/// in ParticleSystem. A new shape is one new file deriving from Shape plus its ShapeKind below;
+/// ContactGeometry handles it with its generic closest-point routine unless it adds a
+/// specialised row.
 ///
 /// Units CGS: lengths cm, areas cm^2, density g/cm^3 (2D bodies: per unit depth, as the seed).
 
@@ -15,8 +16,8 @@
 namespace dlm::particles {
 
 /// Shape kinds, used only to index the contact dispatch table (never stored in configs).
-enum class ShapeKind { disk = 0, ellipse = 1 };
-inline constexpr int n_shape_kinds = 2;
+enum class ShapeKind { disk = 0, ellipse = 1, polygon = 2 };
+inline constexpr int n_shape_kinds = 3;
 
 class Shape {
  public:
@@ -42,7 +43,8 @@ class Shape {
   virtual Eigen::Vector2d outward_normal(const Eigen::Vector2d& q) const = 0;
   /// The boundary point extreme in the unit direction d (support mapping), body frame.
   virtual Eigen::Vector2d support_point(const Eigen::Vector2d& d) const = 0;
-  /// A parametrisation of the boundary, s in [0, 2 pi), counter-clockwise, body frame.
+  /// A parametrisation of the boundary, s in [0, 2 pi), counter-clockwise, body frame; periodic
+  /// in s (the generic contact routine evaluates it slightly outside [0, 2 pi)).
   virtual Eigen::Vector2d boundary_point(double s) const = 0;
   /// Radius of the smallest centred disk holding the shape, cm.
   virtual double bounding_radius() const = 0;

@@ -1,4 +1,4 @@
 dlm_add_tests(NAME particles_tests
               SOURCES ShapeTest.cpp ContactGeometryTest.cpp CollisionTest.cpp IntegratorTest.cpp
-                      DryDynamicsTest.cpp
+                      DryDynamicsTest.cpp PolygonTest.cpp PolygonMeshTest.cpp
               LIBS dlm_particles LABELS unit)

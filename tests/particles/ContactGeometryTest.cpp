@@ -1,12 +1,16 @@
 // Collision geometry: closest-point contacts of every shape pair and of walls, against exact
-// values and brute-force sampled distances.
+// values and brute-force sampled distances; polygon rows (exact separating-axis contact, disk,
+// wall, the generic routine for ellipse-polygon) and the generic routine against the
+// specialised rows.
 #include "particles/ContactGeometry.hpp"
 #include "particles/Disk.hpp"
 #include "particles/Ellipse.hpp"
+#include "particles/Polygon.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -116,6 +120,185 @@ TEST(ContactGeometry, OverlappingEllipsesHaveNegativeGap) {
   const Contact c = collide(a, Pose{{1.0, 1.0}, 0.0}, a, Pose{{1.35, 1.0}, 0.0});
   EXPECT_NEAR(c.gap, -0.05, 1e-9);  // tips overlap by 0.05 along the major axis
   EXPECT_NEAR(c.normal.x(), 1.0, 1e-6);
+}
+
+// ---- polygons ----
+
+std::vector<Eigen::Vector2d> rectangle(double a, double b) {
+  return {{-a / 2, -b / 2}, {a / 2, -b / 2}, {a / 2, b / 2}, {-a / 2, b / 2}};
+}
+
+// Dense world-frame boundary samples of a shape, n of them by its parametrisation, plus the
+// vertices of a polygon (the closest points of polygons are at vertices, which the samples
+// would otherwise miss by up to a sample spacing).
+std::vector<Eigen::Vector2d> world_samples(const Shape& s, const Pose& p, int n) {
+  std::vector<Eigen::Vector2d> w;
+  for (int k = 0; k < n; ++k) w.push_back(world_point(s, p, 2 * pi * k / n));
+  if (const auto* poly = dynamic_cast<const Polygon*>(&s)) {
+    for (const auto& v : poly->vertices()) w.push_back(p.x + rotation(p.theta) * v);
+  }
+  return w;
+}
+
+struct Brute {
+  double gap;
+  double spacing;  ///< largest sample spacing of the two boundaries
+};
+
+// Minimum over all pairs of boundary samples (separated bodies). It never underestimates the
+// gap d, and overestimates it by at most sqrt(d^2 + delta^2) - d <= delta^2 / (2 d), delta the
+// larger sample spacing (one closest point is a sample when it is a vertex, otherwise within
+// delta/2 of one on each side).
+Brute sampled_polygon_gap(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, int n) {
+  const auto sa = world_samples(a, pa, n), sb = world_samples(b, pb, n);
+  double best = 1e300;
+  for (const auto& p : sa) {
+    for (const auto& q : sb) best = std::min(best, (p - q).squaredNorm());
+  }
+  double spacing = 0.0;
+  for (const auto* s : {&sa, &sb}) {
+    for (int k = 0; k < n; ++k) spacing = std::max(spacing, ((*s)[(k + 1) % n] - (*s)[k]).norm());
+  }
+  return {std::sqrt(best), spacing};
+}
+
+void expect_consistent(const Contact& c, double tol) {
+  EXPECT_NEAR(c.normal.norm(), 1.0, 1e-14);
+  EXPECT_NEAR((c.point_j - c.point_i - c.gap * c.normal).norm(), 0.0, tol);
+}
+
+// Place b at about `gap` from a along the direction dir (pulled in from far away with the
+// contact under test, then checked against brute force).
+Pose place_near(const Shape& a, const Pose& pa, const Shape& b, double theta_b, double dir,
+                double gap) {
+  const Eigen::Vector2d d(std::cos(dir), std::sin(dir));
+  Pose pb{pa.x + 2.0 * (a.bounding_radius() + b.bounding_radius()) * d, theta_b};
+  for (int it = 0; it < 3; ++it) pb.x -= (collide(a, pa, b, pb).gap - gap) * d;
+  return pb;
+}
+
+TEST(ContactGeometry, PolygonPolygonSeparatedMatchesBruteForce) {
+  const Polygon sq(rectangle(0.2, 0.2)), rect(rectangle(0.4, 0.04)),
+      tri({{0, 0}, {0.25, 0}, {0.1, 0.18}});
+  const std::vector<std::pair<const Shape*, const Shape*>> pairs{
+      {&sq, &sq}, {&sq, &rect}, {&rect, &tri}, {&tri, &tri}, {&tri, &sq}};
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> ang(0.0, 2 * pi), gap(0.005, 0.05);
+  double worst = 0.0;
+  for (const auto& [a, b] : pairs) {
+    for (int k = 0; k < 8; ++k) {
+      const Pose pa{{1.0, 1.0}, ang(rng)};
+      const Pose pb = place_near(*a, pa, *b, ang(rng), ang(rng), gap(rng));
+      const Contact c = collide(*a, pa, *b, pb);
+      ASSERT_GT(c.gap, 0.0);
+      const Brute brute = sampled_polygon_gap(*a, pa, *b, pb, 2000);
+      EXPECT_LE(c.gap, brute.gap + 1e-14);
+      EXPECT_GE(c.gap, brute.gap - brute.spacing * brute.spacing / (2 * c.gap) - 1e-14) << k;
+      worst = std::max(worst, brute.gap - c.gap);
+      expect_consistent(c, 1e-14);
+      // The closest points lie on the two boundaries.
+      const Eigen::Vector2d qi = rotation(pa.theta).transpose() * (c.point_i - pa.x);
+      const Eigen::Vector2d qj = rotation(pb.theta).transpose() * (c.point_j - pb.x);
+      EXPECT_NEAR(a->signed_distance(qi), 0.0, 1e-14);
+      EXPECT_NEAR(b->signed_distance(qj), 0.0, 1e-14);
+      // Symmetric: swapped bodies, same gap, opposite normal.
+      const Contact s = collide(*b, pb, *a, pa);
+      EXPECT_NEAR(s.gap, c.gap, 1e-15);
+      EXPECT_NEAR(s.normal.dot(c.normal), -1.0, 1e-14);
+      // The generic routine agrees (golden section to |ds| < 1e-10 in s: gap error
+      // < 1e-10 perimeter / (2 pi) times the slope, <= 1e-10 here).
+      EXPECT_NEAR(collide_generic(*a, pa, *b, pb).gap, c.gap, 1e-10);
+    }
+  }
+  std::printf("[measured] polygon-polygon: brute force - exact gap <= %.2e cm\n", worst);
+}
+
+TEST(ContactGeometry, DiskPolygonIsSymmetricAndMatchesBruteForce) {
+  const Polygon tri({{0, 0}, {0.25, 0}, {0.1, 0.18}});
+  const Disk d(0.05);
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> ang(0.0, 2 * pi), dist(0.02, 0.3);
+  for (int k = 0; k < 40; ++k) {
+    const Pose pp{{1.0, 1.0}, ang(rng)};
+    const double dir = ang(rng);
+    const Pose pd{pp.x + dist(rng) * Eigen::Vector2d(std::cos(dir), std::sin(dir)), 0.0};
+    const Contact c = collide(tri, pp, d, pd);
+    const Contact s = collide(d, pd, tri, pp);
+    EXPECT_NEAR(s.gap, c.gap, 1e-15);
+    EXPECT_NEAR(s.normal.dot(c.normal), -1.0, 1e-15);
+    EXPECT_NEAR((s.point_i - c.point_j).norm(), 0.0, 1e-15);
+    // The gap is the centre's signed distance minus R; the normal from the polygon's closest
+    // point to the centre (at a corner: along the centre-corner line, not a face normal).
+    const Eigen::Vector2d centre_body = rotation(pp.theta).transpose() * (pd.x - pp.x);
+    const double sd = tri.signed_distance(centre_body);
+    EXPECT_NEAR(c.gap, sd - 0.05, 1e-15);
+    const Eigen::Vector2d to_centre = pd.x - c.point_i;
+    EXPECT_NEAR((c.normal - (sd > 0 ? 1.0 : -1.0) * to_centre.normalized()).norm(), 0.0, 1e-12);
+    expect_consistent(c, 1e-15);
+    if (c.gap > 1e-3) {  // separated: brute force
+      const Brute brute = sampled_polygon_gap(tri, pp, d, pd, 2000);
+      EXPECT_LE(c.gap, brute.gap + 1e-14);
+      EXPECT_GE(c.gap, brute.gap - brute.spacing * brute.spacing / (2 * c.gap) - 1e-14);
+    }
+  }
+}
+
+TEST(ContactGeometry, EllipsePolygonGenericMatchesBruteForce) {
+  const Ellipse e(0.2, 0.08);
+  const Polygon hex(
+      {{0.1, 0}, {0.05, 0.0866}, {-0.05, 0.0866}, {-0.1, 0}, {-0.05, -0.0866}, {0.05, -0.0866}});
+  const Polygon rect(rectangle(0.3, 0.06));
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> ang(0.0, 2 * pi), gap(0.005, 0.05);
+  double worst = 0.0;
+  for (const Polygon* p : {&hex, &rect}) {
+    for (int k = 0; k < 10; ++k) {
+      const Pose pe{{1.0, 1.0}, ang(rng)};
+      const Pose pp = place_near(e, pe, *p, ang(rng), ang(rng), gap(rng));
+      const Contact c = collide(e, pe, *p, pp);
+      ASSERT_GT(c.gap, 0.0);
+      const Brute brute = sampled_polygon_gap(e, pe, *p, pp, 3000);
+      EXPECT_LE(c.gap, brute.gap + 1e-12);
+      EXPECT_GE(c.gap, brute.gap - brute.spacing * brute.spacing / (2 * c.gap) - 1e-12) << k;
+      worst = std::max(worst, brute.gap - c.gap);
+      expect_consistent(c, 1e-9);
+      const Contact s = collide(*p, pp, e, pe);  // polygon-ellipse
+      EXPECT_NEAR(s.gap, c.gap, 1e-9);
+      EXPECT_NEAR(s.normal.dot(c.normal), -1.0, 1e-6);
+    }
+  }
+  std::printf("[measured] ellipse-polygon: brute force - generic gap <= %.2e cm\n", worst);
+}
+
+TEST(ContactGeometry, GenericRoutineAgreesWithTheSpecialisedRows) {
+  // Measured differences (printed): see the report; tolerances: round-off for smooth minima
+  // (disk-disk), the golden-section tolerance for the rest.
+  const Disk d1(0.1), d2(0.07);
+  const Ellipse e(0.2, 0.08);
+  const Polygon tri({{0, 0}, {0.25, 0}, {0.1, 0.18}});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ang(0.0, 2 * pi), dist(0.15, 0.5);
+  double worst_dd = 0.0, worst_ed = 0.0, worst_pd = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    const Pose pa{{1.0, 1.0}, ang(rng)};
+    const double dir = ang(rng);
+    const Pose pb{pa.x + dist(rng) * Eigen::Vector2d(std::cos(dir), std::sin(dir)), ang(rng)};
+    const Contact dd = collide(d1, pa, d2, pb), gdd = collide_generic(d1, pa, d2, pb);
+    EXPECT_NEAR(gdd.gap, dd.gap, 1e-12);
+    EXPECT_NEAR(gdd.normal.dot(dd.normal), 1.0, 1e-12);
+    worst_dd = std::max(worst_dd, std::abs(gdd.gap - dd.gap));
+    const Contact ed = collide(e, pa, d2, pb), ged = collide_generic(e, pa, d2, pb);
+    EXPECT_NEAR(ged.gap, ed.gap, 1e-9);
+    EXPECT_NEAR(ged.normal.dot(ed.normal), 1.0, 1e-9);
+    worst_ed = std::max(worst_ed, std::abs(ged.gap - ed.gap));
+    const Contact pd = collide(tri, pa, d2, pb), gpd = collide_generic(tri, pa, d2, pb);
+    EXPECT_NEAR(gpd.gap, pd.gap, 1e-9);
+    worst_pd = std::max(worst_pd, std::abs(gpd.gap - pd.gap));
+  }
+  std::printf(
+      "[measured] generic - specialised gap: disk-disk %.1e, ellipse-disk %.1e, "
+      "polygon-disk %.1e cm\n",
+      worst_dd, worst_ed, worst_pd);
 }
 
 }  // namespace
