@@ -180,9 +180,19 @@ Eigen::Vector2d Polygon::outward_normal(const Eigen::Vector2d& q) const {
 }
 
 Eigen::Vector2d Polygon::support_point(const Eigen::Vector2d& d) const {
+  const int n = n_vertices();
   int best = 0;
-  for (int k = 1; k < n_vertices(); ++k) {
+  for (int k = 1; k < n; ++k) {
     if (d.dot(vertices_[k]) > d.dot(vertices_[best])) best = k;
+  }
+  // Strict convexity: only the two neighbours of the extreme vertex can tie with it.
+  const double tol = 1e-12 * bounding_radius_ * d.norm();
+  const int next = (best + 1) % n, prev = (best + n - 1) % n;
+  if (d.dot(vertices_[best] - vertices_[next]) <= tol) {
+    return 0.5 * (vertices_[best] + vertices_[next]);
+  }
+  if (d.dot(vertices_[best] - vertices_[prev]) <= tol) {
+    return 0.5 * (vertices_[best] + vertices_[prev]);
   }
   return vertices_[best];
 }

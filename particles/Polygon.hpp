@@ -45,7 +45,10 @@ class Polygon final : public Shape {
   /// The normal of the edge nearest to q; at a vertex (within 1e-12 of the bounding radius) the
   /// normalised sum of the two edge normals.
   Eigen::Vector2d outward_normal(const Eigen::Vector2d& q) const final;
-  /// The vertex maximising d.x (the first such vertex on a tie).
+  /// The vertex maximising d.x; when an edge is normal to d (its two vertices tie within
+  /// 1e-12 of the bounding radius) the edge's midpoint, which is as extreme: a box resting flat
+  /// on a wall or a box then touches at the middle of its face, not at a corner (a corner would
+  /// give the normal force a spurious torque).
   Eigen::Vector2d support_point(const Eigen::Vector2d& d) const final;
   Eigen::Vector2d boundary_point(double s) const final;
   double bounding_radius() const final { return bounding_radius_; }

@@ -243,6 +243,31 @@ TEST(ContactGeometry, DiskPolygonIsSymmetricAndMatchesBruteForce) {
   }
 }
 
+TEST(ContactGeometry, PolygonWallIsTheSupportDistance) {
+  // A square of half side a at height y, rotated by theta: its lowest point is
+  // a (|cos theta| + |sin theta|) below the centre; lying flat (theta = k pi/2) it touches at
+  // the middle of its face (Polygon::support_point), which puts no torque on the body.
+  const double a = 0.1;
+  const Polygon sq(rectangle(2 * a, 2 * a));
+  for (double theta : {0.0, 0.3, pi / 4, 1.2, pi / 2, pi, 2.0}) {
+    const Pose p{{0.5, 0.25}, theta};
+    const double depth = a * (std::abs(std::cos(theta)) + std::abs(std::sin(theta)));
+    const Contact bottom = collide_wall(sq, p, Wall::bottom, 2.0, 8.0);
+    EXPECT_NEAR(bottom.gap, 0.25 - depth, 1e-15) << theta;
+    EXPECT_NEAR(bottom.point_i.y(), 0.25 - depth, 1e-15);
+    EXPECT_EQ(bottom.normal, Eigen::Vector2d(0.0, -1.0));
+    EXPECT_NEAR(collide_wall(sq, p, Wall::left, 2.0, 8.0).gap, 0.5 - depth, 1e-15);
+    EXPECT_NEAR(collide_wall(sq, p, Wall::right, 2.0, 8.0).gap, 1.5 - depth, 1e-15);
+    EXPECT_NEAR(collide_wall(sq, p, Wall::top, 2.0, 8.0).gap, 7.75 - depth, 1e-14);
+    const bool flat = std::abs(std::sin(2 * theta)) < 1e-12;
+    if (flat) {
+      EXPECT_NEAR(bottom.point_i.x(), 0.5, 1e-15) << theta;  // failed before: a corner
+    } else {
+      EXPECT_NEAR((bottom.point_i - p.x).norm(), a * std::sqrt(2.0), 1e-15) << theta;  // corner
+    }
+  }
+}
+
 TEST(ContactGeometry, EllipsePolygonGenericMatchesBruteForce) {
   const Ellipse e(0.2, 0.08);
   const Polygon hex(

@@ -316,6 +316,22 @@ TEST(Polygon, SupportPoint) {
       EXPECT_NEAR(d.dot(p.support_point(d)), best, 1e-15);
     }
   }
+  // An edge normal to d: its midpoint (the middle of the face a resting box presses on), not
+  // the first vertex found. This failed before (the support point was the corner (-1/2, -1/2)).
+  const Polygon sq({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  EXPECT_NEAR((sq.support_point({0, -1}) - Eigen::Vector2d(0, -0.5)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((sq.support_point({1, 0}) - Eigen::Vector2d(0.5, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((sq.support_point({-1, 0}) - Eigen::Vector2d(-0.5, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((sq.support_point({0, 1}) - Eigen::Vector2d(0, 0.5)).norm(), 0.0, 1e-15);
+  // d from a rotation by pi/2 (components 6e-17 off axis): still the midpoint.
+  const Eigen::Vector2d d =
+      Eigen::Rotation2Dd(pi / 2).toRotationMatrix().transpose() * Eigen::Vector2d(-1, 0);
+  EXPECT_NEAR((sq.support_point(d) - Eigen::Vector2d(0, 0.5)).norm(), 0.0, 1e-15);
+  // Slightly tilted: the corner.
+  EXPECT_NEAR(
+      (sq.support_point(Eigen::Vector2d(1e-6, -1).normalized()) - Eigen::Vector2d(0.5, -0.5))
+          .norm(),
+      0.0, 1e-15);
 }
 
 TEST(Polygon, BoundaryPointIsAnArcLengthParametrisation) {
