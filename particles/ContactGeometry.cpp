@@ -162,24 +162,19 @@ Eigen::Vector2d outward_edge_normal(const Vertices& v, std::size_t k) {
 }
 
 // Separating-axis test over the edge normals of a: the largest separation
-// max_k min_{w in b} n_k.(w - a_k) (> 0: b lies beyond the line of edge k), the normal n_k and
-// b's vertex deepest along it.
+// max_k min_{w in b} n_k.(w - a_k) (> 0: b lies beyond the line of edge k) and its normal n_k.
 struct Axis {
   double separation = -std::numeric_limits<double>::infinity();
   Eigen::Vector2d normal{1.0, 0.0};
-  Eigen::Vector2d deepest{0.0, 0.0};
 };
 
 Axis best_axis(const Vertices& a, const Vertices& b) {
   Axis best;
   for (std::size_t k = 0; k < a.size(); ++k) {
     const Eigen::Vector2d n = outward_edge_normal(a, k);
-    std::size_t m = 0;
-    for (std::size_t l = 1; l < b.size(); ++l) {
-      if (n.dot(b[l]) < n.dot(b[m])) m = l;
-    }
-    const double sep = n.dot(b[m] - a[k]);
-    if (sep > best.separation) best = {sep, n, b[m]};
+    double sep = std::numeric_limits<double>::infinity();
+    for (const auto& w : b) sep = std::min(sep, n.dot(w - a[k]));
+    if (sep > best.separation) best = {sep, n};
   }
   return best;
 }
@@ -206,31 +201,65 @@ void closest_vertex_edge(const Vertices& a, const Vertices& b, bool a_is_i, Cont
   }
 }
 
+// The contact points of polygons a (body i) and b (body j) for the normal n (from i to j) and
+// gap of c: a's support set along n and b's along -n (a vertex, or an edge when it is normal to
+// n within round-off), projected on the tangent t = (-n_y, n_x). The contact lies at the middle
+// of the overlap of the two projections: the middle of the touching stretch when two edges are
+// parallel (a box resting on a box, where the first vertex found would put the contact at a
+// corner, possibly outside the other body, and give the normal force a spurious torque), the
+// vertex otherwise. If the projections do not overlap (an overlap resolved across a corner),
+// the end of b's set nearest to a's. point_i lies on a's support line, point_j = point_i + gap n
+// on b's: the two support lines are gap apart (h_a(n) + gap = min_b n.x for the exact normal).
+void place_contact_points(const Vertices& a, const Vertices& b, double scale, Contact& c) {
+  const Eigen::Vector2d n = c.normal, t(-n.y(), n.x());
+  const double tol = 1e-9 * scale;
+  struct Interval {
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -std::numeric_limits<double>::infinity();
+  };
+  auto support_set = [&](const Vertices& v, const Eigen::Vector2d& d, double& h) {
+    h = -std::numeric_limits<double>::infinity();
+    for (const auto& x : v) h = std::max(h, d.dot(x));
+    Interval s;
+    for (const auto& x : v) {
+      if (d.dot(x) < h - tol) continue;
+      s.lo = std::min(s.lo, t.dot(x));
+      s.hi = std::max(s.hi, t.dot(x));
+    }
+    return s;
+  };
+  double h_a = 0.0, h_b = 0.0;
+  const Interval ia = support_set(a, n, h_a), ib = support_set(b, -n, h_b);
+  const double lo = std::max(ia.lo, ib.lo), hi = std::min(ia.hi, ib.hi);
+  const double s = lo <= hi ? 0.5 * (lo + hi) : (ib.hi < ia.lo ? ib.hi : ib.lo);
+  c.point_i = h_a * n + s * t;
+  c.point_j = c.point_i + c.gap * n;
+}
+
 // Exact polygon-polygon contact. Separated (some edge normal separates, the separating-axis
-// theorem): the distance is the smallest vertex-edge distance of either polygon to the other.
-// Overlapping: the penetration depth is the smallest overlap along the edge normals of both
-// polygons (for convex polygons the minimum translation distance is along one of them, the
-// edge normals of their Minkowski difference), gap = -depth.
+// theorem): the distance is the smallest vertex-edge distance of either polygon to the other
+// (it is the smallest distance between an edge of i and an edge of j, and the distance between
+// two disjoint segments is attained at an end point of one), the normal along the closest pair,
+// or along the separating edge normal when the gap is below 1e-9 of the size (the pair's
+// difference is then mostly round-off). Overlapping: the penetration depth is the smallest
+// overlap along the edge normals of both polygons (the minimum translation distance is the
+// distance from the origin to the boundary of the Minkowski difference, whose edge normals are
+// those of i and those of j reversed), gap = -depth. The contact points: place_contact_points.
 Contact polygon_polygon(const Shape& si, const Pose& pi, const Shape& sj, const Pose& pj) {
   const Vertices a = world_vertices(si, pi), b = world_vertices(sj, pj);
+  const double scale = si.bounding_radius() + sj.bounding_radius();
   const Axis axis_i = best_axis(a, b), axis_j = best_axis(b, a);
+  const bool along_i = axis_i.separation >= axis_j.separation;
   Contact c;
-  if (std::max(axis_i.separation, axis_j.separation) > 0.0) {
+  c.normal = along_i ? axis_i.normal : Eigen::Vector2d(-axis_j.normal);
+  c.gap = along_i ? axis_i.separation : axis_j.separation;
+  if (c.gap > 0.0) {
     c.gap = std::numeric_limits<double>::infinity();
     closest_vertex_edge(a, b, true, c);
     closest_vertex_edge(b, a, false, c);
-    c.normal = (c.point_j - c.point_i) / c.gap;
-  } else if (axis_i.separation >= axis_j.separation) {  // overlap least along an edge of i
-    c.gap = axis_i.separation;
-    c.normal = axis_i.normal;
-    c.point_j = axis_i.deepest;
-    c.point_i = c.point_j - c.gap * c.normal;
-  } else {  // along an edge of j
-    c.gap = axis_j.separation;
-    c.normal = -axis_j.normal;
-    c.point_i = axis_j.deepest;
-    c.point_j = c.point_i + c.gap * c.normal;
+    if (c.gap > 1e-9 * scale) c.normal = (c.point_j - c.point_i) / c.gap;
   }
+  place_contact_points(a, b, scale, c);
   return c;
 }
 

@@ -5,8 +5,9 @@
 /// pair has a row: the generic closest-point routine (collide_generic) unless a specialised one
 /// exists, so a new shape needs no new row. Specialised rows: disk-disk (centre distance),
 /// disk-anything and anything-disk (the signed distance of the disk centre to the other shape),
-/// polygon-polygon (exact: separating axes and closest features). Walls: every shape through its
-/// support point.
+/// polygon-polygon (exact: separating axes and closest features; where two faces are parallel
+/// the contact points lie at the middle of the stretch where they overlap). Walls: every shape
+/// through its support point.
 ///
 /// The generic routine (ellipse-ellipse, ellipse-polygon, polygon-ellipse) uses the true
 /// closest-point distance (not the centre distance): the boundary of i is parametrised by s,

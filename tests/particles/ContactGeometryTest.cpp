@@ -162,6 +162,11 @@ Brute sampled_polygon_gap(const Shape& a, const Pose& pa, const Shape& b, const 
   return {std::sqrt(best), spacing};
 }
 
+// The contact seen from the other body.
+Contact flip_of(const Contact& c) {
+  return {-c.normal, c.gap, c.point_j, c.point_i};
+}
+
 void expect_consistent(const Contact& c, double tol) {
   EXPECT_NEAR(c.normal.norm(), 1.0, 1e-14);
   EXPECT_NEAR((c.point_j - c.point_i - c.gap * c.normal).norm(), 0.0, tol);
@@ -211,6 +216,60 @@ TEST(ContactGeometry, PolygonPolygonSeparatedMatchesBruteForce) {
     }
   }
   std::printf("[measured] polygon-polygon: brute force - exact gap <= %.2e cm\n", worst);
+}
+
+TEST(ContactGeometry, OverlappingSquaresHaveTheExactPenetrationDepth) {
+  // Axis-aligned squares of half sides a, b with centres offset by (dx, dy): they overlap by
+  // a + b - |dx| along x and a + b - |dy| along y; the minimum translation distance is the
+  // smaller, along its axis. Also rotated together by theta (same depth, rotated normal).
+  const double a = 0.1, b = 0.15;
+  const Polygon sa(rectangle(2 * a, 2 * a)), sb(rectangle(2 * b, 2 * b));
+  for (double theta : {0.0, 0.4, pi / 2}) {
+    const Eigen::Matrix2d r = rotation(theta);
+    for (const auto& [dx, dy] : {std::pair{0.22, 0.05}, std::pair{-0.2, 0.1}, std::pair{0.03, 0.24},
+                                 std::pair{0.1, -0.23}, std::pair{0.2, 0.19}}) {
+      const Pose pa{{1.0, 1.0}, theta}, pb{pa.x + r * Eigen::Vector2d(dx, dy), theta};
+      const double ox = a + b - std::abs(dx), oy = a + b - std::abs(dy);
+      const Eigen::Vector2d n = ox <= oy ? Eigen::Vector2d(std::copysign(1.0, dx), 0.0)
+                                         : Eigen::Vector2d(0.0, std::copysign(1.0, dy));
+      for (const Contact& c : {collide(sa, pa, sb, pb), flip_of(collide(sb, pb, sa, pa))}) {
+        EXPECT_NEAR(c.gap, -std::min(ox, oy), 1e-15) << theta << " " << dx << " " << dy;
+        EXPECT_NEAR((c.normal - r * n).norm(), 0.0, 1e-15);
+        expect_consistent(c, 1e-15);
+        // The contact points: point_i on a's face, point_j on b's, at the middle of the
+        // stretch where the two faces overlap (measured along the tangent t). This failed
+        // before (the first deepest vertex was taken: a corner of b, possibly outside a).
+        const Eigen::Vector2d t(-n.y(), n.x());
+        const double ta = a, tb_lo = t.dot(Eigen::Vector2d(dx, dy)) - b,
+                     tb_hi = t.dot(Eigen::Vector2d(dx, dy)) + b;
+        const double mid = 0.5 * (std::max(-ta, tb_lo) + std::min(ta, tb_hi));
+        const Eigen::Vector2d qi = r.transpose() * (c.point_i - pa.x);
+        EXPECT_NEAR(qi.dot(n), a, 1e-15);
+        EXPECT_NEAR(qi.dot(t), mid, 1e-15);
+        EXPECT_LE(sa.signed_distance(qi), 1e-15);
+        EXPECT_LE(sb.signed_distance(r.transpose() * (c.point_j - pb.x)), 1e-15);
+      }
+      // The generic routine: the same depth (its minimum over the boundary of the deeper body
+      // is exact on a face of a square), to its golden-section tolerance.
+      EXPECT_NEAR(collide_generic(sa, pa, sb, pb).gap, -std::min(ox, oy), 1e-10);
+    }
+  }
+}
+
+TEST(ContactGeometry, TouchingPolygonsKeepTheFaceNormal) {
+  // Rotated squares side by side at a gap of 1e-14 cm: the closest pair's difference is mostly
+  // round-off, so the normal is the separating edge's. This failed before (the normal came from
+  // the difference of the closest points and was off by about 1e-2).
+  const Polygon sq(rectangle(0.2, 0.2));
+  for (double theta : {0.3, 1.0, 2.5}) {
+    const Eigen::Vector2d e = rotation(theta) * Eigen::Vector2d(1.0, 0.0);
+    for (double gap : {1e-14, 0.0, -1e-14}) {
+      const Pose pa{{1.0, 1.0}, theta}, pb{pa.x + (0.2 + gap) * e, theta};
+      const Contact c = collide(sq, pa, sq, pb);
+      EXPECT_NEAR(c.gap, gap, 1e-15);
+      EXPECT_NEAR((c.normal - e).norm(), 0.0, 1e-12) << theta << " " << gap;
+    }
+  }
 }
 
 TEST(ContactGeometry, DiskPolygonIsSymmetricAndMatchesBruteForce) {
