@@ -179,24 +179,25 @@ Axis best_axis(const Vertices& a, const Vertices& b) {
   return best;
 }
 
-Eigen::Vector2d closest_on_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                   const Eigen::Vector2d& p) {
-  const Eigen::Vector2d e = b - a;
-  const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-  return a + t * e;
-}
-
 // Closest pair between the vertices of a and the edges of b; keeps it in c (point_i on a when
-// a_is_i) if nearer than c.gap.
-void closest_vertex_edge(const Vertices& a, const Vertices& b, bool a_is_i, Contact& c) {
+// a_is_i) if nearer than c.gap. When the nearest point is inside the edge (not an end), the
+// normal is the edge's own (from i to j), exact, and edge_normal is set; otherwise it is left
+// to the caller (vertex-vertex: along the pair).
+void closest_vertex_edge(const Vertices& a, const Vertices& b, bool a_is_i, Contact& c,
+                         bool& edge_normal) {
   for (const auto& v : a) {
     for (std::size_t k = 0; k < b.size(); ++k) {
-      const Eigen::Vector2d q = closest_on_segment(b[k], b[(k + 1) % b.size()], v);
+      const Eigen::Vector2d& b0 = b[k];
+      const Eigen::Vector2d e = b[(k + 1) % b.size()] - b0;
+      const double t = (v - b0).dot(e) / e.squaredNorm();
+      const Eigen::Vector2d q = t <= 0.0 ? b0 : (t >= 1.0 ? Eigen::Vector2d(b0 + e) : b0 + t * e);
       const double d = (v - q).norm();
       if (d >= c.gap) continue;
       c.gap = d;
       c.point_i = a_is_i ? v : q;
       c.point_j = a_is_i ? q : v;
+      edge_normal = t > 0.0 && t < 1.0;
+      if (edge_normal) c.normal = a_is_i ? -outward_edge_normal(b, k) : outward_edge_normal(b, k);
     }
   }
 }
@@ -239,9 +240,11 @@ void place_contact_points(const Vertices& a, const Vertices& b, double scale, Co
 // Exact polygon-polygon contact. Separated (some edge normal separates, the separating-axis
 // theorem): the distance is the smallest vertex-edge distance of either polygon to the other
 // (it is the smallest distance between an edge of i and an edge of j, and the distance between
-// two disjoint segments is attained at an end point of one), the normal along the closest pair,
-// or along the separating edge normal when the gap is below 1e-9 of the size (the pair's
-// difference is then mostly round-off). Overlapping: the penetration depth is the smallest
+// two disjoint segments is attained at an end point of one). The normal: the edge's own when
+// the closest point is inside an edge (exact; the difference of the closest points carries a
+// round-off of 1e-16 / gap), along the closest pair for two vertices, or along the separating
+// edge normal when the gap is below 1e-9 of the size (the pair's difference is then mostly
+// round-off). Overlapping: the penetration depth is the smallest
 // overlap along the edge normals of both polygons (the minimum translation distance is the
 // distance from the origin to the boundary of the Minkowski difference, whose edge normals are
 // those of i and those of j reversed), gap = -depth. The contact points: place_contact_points.
@@ -254,10 +257,15 @@ Contact polygon_polygon(const Shape& si, const Pose& pi, const Shape& sj, const 
   c.normal = along_i ? axis_i.normal : Eigen::Vector2d(-axis_j.normal);
   c.gap = along_i ? axis_i.separation : axis_j.separation;
   if (c.gap > 0.0) {
+    const Eigen::Vector2d axis_normal = c.normal;
+    bool edge_normal = false;
     c.gap = std::numeric_limits<double>::infinity();
-    closest_vertex_edge(a, b, true, c);
-    closest_vertex_edge(b, a, false, c);
-    if (c.gap > 1e-9 * scale) c.normal = (c.point_j - c.point_i) / c.gap;
+    closest_vertex_edge(a, b, true, c, edge_normal);
+    closest_vertex_edge(b, a, false, c, edge_normal);
+    if (!edge_normal) {
+      c.normal =
+          c.gap > 1e-9 * scale ? Eigen::Vector2d((c.point_j - c.point_i) / c.gap) : axis_normal;
+    }
   }
   place_contact_points(a, b, scale, c);
   return c;

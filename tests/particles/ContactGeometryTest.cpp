@@ -272,6 +272,28 @@ TEST(ContactGeometry, TouchingPolygonsKeepTheFaceNormal) {
   }
 }
 
+TEST(ContactGeometry, NearlyTouchingParallelFacesContactAtTheMiddle) {
+  // Squares of sides 0.2 and 0.3, rotated together, b beside a at the gap g along e with its
+  // centre 0.1 up along the face: the faces overlap on the tangential stretch [-0.05, 0.1] of
+  // a's face, the contact sits at its middle 0.025, the normal is e. From g = 1e-12 to 1e-3 cm:
+  // the normal is the edge's own (a vertex against the interior of an edge), not the difference
+  // of the closest points, whose round-off (1e-16 / g) made the support set a single vertex.
+  const Polygon sa(rectangle(0.2, 0.2)), sb(rectangle(0.3, 0.3));
+  for (double theta : {0.3, 2.2}) {
+    const Eigen::Vector2d e = rotation(theta) * Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d t(-e.y(), e.x());
+    for (double g : {1e-12, 1e-10, 1e-8, 1e-6, 1e-3}) {
+      const Pose pa{{1.0, 1.0}, theta}, pb{pa.x + (0.25 + g) * e + 0.1 * t, theta};
+      const Contact c = collide(sa, pa, sb, pb);
+      EXPECT_NEAR(c.gap, g, 1e-15) << theta << " " << g;
+      EXPECT_NEAR((c.normal - e).norm(), 0.0, 1e-14) << theta << " " << g;
+      EXPECT_NEAR((c.point_i - pa.x).dot(t), 0.025, 1e-14) << theta << " " << g;
+      EXPECT_NEAR((c.point_i - pa.x).dot(e), 0.1, 1e-15);
+      expect_consistent(c, 1e-15);
+    }
+  }
+}
+
 TEST(ContactGeometry, DiskPolygonIsSymmetricAndMatchesBruteForce) {
   const Polygon tri({{0, 0}, {0.25, 0}, {0.1, 0.18}});
   const Disk d(0.05);
