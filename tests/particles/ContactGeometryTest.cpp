@@ -189,7 +189,7 @@ TEST(ContactGeometry, PolygonPolygonSeparatedMatchesBruteForce) {
       {&sq, &sq}, {&sq, &rect}, {&rect, &tri}, {&tri, &tri}, {&tri, &sq}};
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> ang(0.0, 2 * pi), gap(0.005, 0.05);
-  double worst = 0.0;
+  double worst = 0.0, worst_generic = 0.0;
   for (const auto& [a, b] : pairs) {
     for (int k = 0; k < 8; ++k) {
       const Pose pa{{1.0, 1.0}, ang(rng)};
@@ -212,10 +212,15 @@ TEST(ContactGeometry, PolygonPolygonSeparatedMatchesBruteForce) {
       EXPECT_NEAR(s.normal.dot(c.normal), -1.0, 1e-14);
       // The generic routine agrees (golden section to |ds| < 1e-10 in s: gap error
       // < 1e-10 perimeter / (2 pi) times the slope, <= 1e-10 here).
-      EXPECT_NEAR(collide_generic(*a, pa, *b, pb).gap, c.gap, 1e-10);
+      const double generic = collide_generic(*a, pa, *b, pb).gap;
+      EXPECT_NEAR(generic, c.gap, 1e-10);
+      worst_generic = std::max(worst_generic, std::abs(generic - c.gap));
     }
   }
-  std::printf("[measured] polygon-polygon: brute force - exact gap <= %.2e cm\n", worst);
+  std::printf(
+      "[measured] polygon-polygon: brute force - exact gap <= %.2e cm, |generic - exact| "
+      "<= %.2e cm\n",
+      worst, worst_generic);
 }
 
 TEST(ContactGeometry, OverlappingSquaresHaveTheExactPenetrationDepth) {
@@ -376,9 +381,32 @@ TEST(ContactGeometry, EllipsePolygonGenericMatchesBruteForce) {
   std::printf("[measured] ellipse-polygon: brute force - generic gap <= %.2e cm\n", worst);
 }
 
+TEST(ContactGeometry, EllipseTipIntoASquareFace) {
+  // Ellipse a = 0.2, b = 0.1 at the origin, square of half side 0.1 centred at (0.28, 0): the
+  // tip (0.2, 0) is 0.02 past the face x = 0.18, and moving the square by 0.02 along x separates
+  // them (the ellipse lies in x <= 0.2), so the penetration depth is 0.02 along (1, 0); the
+  // tip's curvature radius b^2/a = 0.05 > 0.02 keeps the tip the deepest point both ways.
+  const Ellipse e(0.2, 0.1);
+  const Polygon sq(rectangle(0.2, 0.2));
+  for (double theta : {0.0, 0.7}) {
+    const Eigen::Matrix2d r = rotation(theta);
+    const Pose pe{{1.0, 1.0}, theta}, ps{pe.x + r * Eigen::Vector2d(0.28, 0.0), theta};
+    const Contact c = collide(e, pe, sq, ps);
+    EXPECT_NEAR(c.gap, -0.02, 1e-12) << theta;
+    // The minimiser of a smooth minimum is only located to about sqrt(eps) (the gap is flat
+    // there): measured normal error 2.6e-8, tolerance 1e-6.
+    EXPECT_NEAR((c.normal - r * Eigen::Vector2d(1.0, 0.0)).norm(), 0.0, 1e-6);
+    const Contact s = collide(sq, ps, e, pe);
+    EXPECT_NEAR(s.gap, -0.02, 1e-12);
+    EXPECT_NEAR(s.normal.dot(c.normal), -1.0, 1e-12);
+  }
+}
+
 TEST(ContactGeometry, GenericRoutineAgreesWithTheSpecialisedRows) {
-  // Measured differences (printed): see the report; tolerances: round-off for smooth minima
-  // (disk-disk), the golden-section tolerance for the rest.
+  // The generic routine stops its golden section at |ds| < 1e-10. At a smooth minimum (disk,
+  // ellipse) the gap error is quadratic in ds: round-off only (measured 6e-17 disk-disk, 1e-16
+  // ellipse-disk); at a polygon corner (a kink) it is linear: slope x 1e-10 x perimeter /
+  // (2 pi) <= 1e-11 here (measured 1.1e-12, polygon-disk). Tolerances 1e-12 smooth, 1e-10 kink.
   const Disk d1(0.1), d2(0.07);
   const Ellipse e(0.2, 0.08);
   const Polygon tri({{0, 0}, {0.25, 0}, {0.1, 0.18}});
@@ -394,11 +422,11 @@ TEST(ContactGeometry, GenericRoutineAgreesWithTheSpecialisedRows) {
     EXPECT_NEAR(gdd.normal.dot(dd.normal), 1.0, 1e-12);
     worst_dd = std::max(worst_dd, std::abs(gdd.gap - dd.gap));
     const Contact ed = collide(e, pa, d2, pb), ged = collide_generic(e, pa, d2, pb);
-    EXPECT_NEAR(ged.gap, ed.gap, 1e-9);
-    EXPECT_NEAR(ged.normal.dot(ed.normal), 1.0, 1e-9);
+    EXPECT_NEAR(ged.gap, ed.gap, 1e-12);
+    EXPECT_NEAR(ged.normal.dot(ed.normal), 1.0, 1e-12);
     worst_ed = std::max(worst_ed, std::abs(ged.gap - ed.gap));
     const Contact pd = collide(tri, pa, d2, pb), gpd = collide_generic(tri, pa, d2, pb);
-    EXPECT_NEAR(gpd.gap, pd.gap, 1e-9);
+    EXPECT_NEAR(gpd.gap, pd.gap, 1e-10);
     worst_pd = std::max(worst_pd, std::abs(gpd.gap - pd.gap));
   }
   std::printf(
