@@ -6,12 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <string>
 #include <utility>
+#include <vector>
 
 namespace dlm::particles {
 namespace {
