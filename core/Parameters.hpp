@@ -39,6 +39,8 @@ struct ParameterSpec {
   /// choice: the admissible names with one-line meanings.
   std::vector<std::pair<std::string, std::string>> choices;
   std::string doc;  ///< meaning, one sentence
+  /// True: a scene must give it (a body's size); default_value is then only a placeholder.
+  bool required = false;
 
   /// True if `x` lies in [lo, hi] with the open ends excluded.
   bool in_range(double x) const {
@@ -94,6 +96,11 @@ inline ParameterSpec choice(std::string key, std::string def,
   s.choices = std::move(choices);
   s.doc = std::move(doc);
   return s;
+}
+/// `spec` marked as one a scene must give.
+inline ParameterSpec required(ParameterSpec spec) {
+  spec.required = true;
+  return spec;
 }
 /// A list of at least `min_size` numbers, each in [lo, hi].
 inline ParameterSpec number_list(std::string key, std::size_t min_size, double lo, double hi,

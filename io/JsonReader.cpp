@@ -236,6 +236,13 @@ void JsonReader::parameter(const core::ParameterSpec& spec, core::Parameters& va
       values.has(spec.key) ? values.values().at(spec.key) : spec.default_value;
   const char* key = spec.key.c_str();
   const Range range{spec.lo, spec.hi, spec.lo_open, spec.hi_open};
+  if (spec.required && !ctx_.document && !values.has(spec.key) &&
+      !(node_ && node_->contains(spec.key))) {
+    const std::string& m = model_name_;
+    const bool vowel = !m.empty() && std::string("aeiou").find(m[0]) != std::string::npos;
+    fail("", std::string(vowel ? "an " : "a ") + m + " needs " + spec.key +
+                 (spec.type == core::ParameterSpec::Type::number ? " " + range.describe() : ""));
+  }
   switch (spec.type) {
     case Type::number: {
       double v = std::holds_alternative<long>(def) ? static_cast<double>(std::get<long>(def))
@@ -292,6 +299,7 @@ void JsonReader::model(const char* key, core::ModelChoice& choice_value,
     if (e.name == choice_value.name) chosen = &e;
   if (!chosen) fail(key, "unknown value '" + choice_value.name + "'");  // a bad default
   core::Parameters read;
+  model_name_ = chosen->name;
   const auto declared_by = [](const ModelEntry& e, const std::string& k) {
     for (const auto& s : *e.parameters)
       if (s.key == k) return true;

@@ -142,6 +142,7 @@ class JsonReader {
   std::string path_;
   Json* resolved_;
   std::vector<std::string> known_;
+  std::string model_name_;  ///< the model whose parameters are being read (messages)
 };
 
 /// Shortest round-trip decimal form of a double ("0.1", "1e-05").

@@ -25,10 +25,6 @@ std::vector<Choice> velocity_solver_choices() {
 std::vector<Choice> wall_profile_choices() {
   return to_choices(fluid::WallConditions::profile_registry());
 }
-std::vector<Choice> shape_choices() {
-  return {{"disk", "circular disk of `radius`"},
-          {"ellipse", "ellipse of `semi_major` x `semi_minor`"}};
-}
 std::vector<Choice> rigidity_choices() {
   return registry_choices(coupler::rigidity_solver_registry());
 }

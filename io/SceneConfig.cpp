@@ -14,6 +14,7 @@
 #include "io/ModelCatalog.hpp"
 #include "io/SceneRules.hpp"
 #include "particles/CollisionModel.hpp"
+#include "particles/MakeShape.hpp"
 #include "particles/ParticleIntegrator.hpp"
 
 namespace dlm::io {
@@ -76,22 +77,15 @@ void read_fluid(JsonReader r, fluid::FluidOptions& f,
 }
 
 void read_body(JsonReader r, particles::ParticleSpec& b) {
-  r.choice("shape", b.shape, shape_choices(), "body shape");
+  r.model("shape", b.shape, model_entries(particles::shape_registry()), "body shape");
   r.number("x", b.x, Range::any(kMaxLength), "cm", "centre, x");
   r.number("y", b.y, Range::any(kMaxLength), "cm", "centre, y");
   r.number("theta", b.theta, Range::any(1e3), "rad", "angle of the body frame (counter-clockwise)");
-  r.number("radius", b.radius, Range::positive(kMaxLength), "cm", "disk radius (disk)");
-  r.number("semi_major", b.semi_major, Range::non_negative(kMaxLength), "cm",
-           "semi-axis along the body x axis (ellipse; > 0 required)");
-  r.number("semi_minor", b.semi_minor, Range::non_negative(kMaxLength), "cm",
-           "semi-axis along the body y axis (ellipse; > 0 required)");
   r.number("density", b.density, Range::positive(kMaxDensity), "g/cm^3", "body density rho_s");
   r.number("u", b.u, Range::any(1e6), "cm/s", "initial velocity, x");
   r.number("v", b.v, Range::any(1e6), "cm/s", "initial velocity, y");
   r.number("omega", b.omega, Range::any(1e6), "rad/s", "initial angular velocity");
   r.finish();
-  if (b.shape == "ellipse" && !(b.semi_major > 0.0 && b.semi_minor > 0.0))
-    r.fail("", "an ellipse needs semi_major > 0 and semi_minor > 0");
 }
 
 /// Particles from a CSV file (`id,shape,x,y,theta,radius,...,density`): every column is a key
@@ -128,6 +122,29 @@ void read_body_file(JsonReader& r, const std::string& name, const std::string& s
         row[cols[k]] = cell;
         continue;
       }
+      // A list of numbers (polygon vertices) is one cell of numbers separated by spaces.
+      std::stringstream words(cell);
+      std::vector<std::string> items;
+      for (std::string w; words >> w;) items.push_back(w);
+      if (items.size() > 1) {
+        Json list = Json::array();
+        for (std::size_t q = 0; q < items.size(); ++q) {
+          std::size_t used_q = 0;
+          double xq = 0.0;
+          try {
+            xq = std::stod(items[q], &used_q);
+          } catch (const std::exception&) {
+            used_q = 0;
+          }
+          if (used_q == 0 || used_q != items[q].size())
+            throw ConfigError(
+                p.string(), "line " + std::to_string(line_no) + "/" + cols[k],
+                "'" + items[q] + "' (entry " + std::to_string(q) + ") is not a number");
+          list.push_back(xq);
+        }
+        row[cols[k]] = list;
+        continue;
+      }
       double x = 0.0;
       std::size_t used = 0;
       try {
@@ -145,6 +162,7 @@ void read_body_file(JsonReader& r, const std::string& name, const std::string& s
     read_body(JsonReader(ctx, &row, "line " + std::to_string(line_no), &resolved), b);
     bodies.push_back(b);
   }
+  for (const auto& w : ctx.warnings) r.context().warnings.push_back(p.string() + ": " + w);
 }
 
 void read_particles(JsonReader r, particles::ParticleOptions& p, const std::string& scene_file,

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <numbers>
+#include <memory>
 #include <string>
 
 #include "coupler/Scene.hpp"
@@ -14,6 +14,8 @@
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
 #include "particles/CollisionModel.hpp"
+#include "particles/ContactGeometry.hpp"
+#include "particles/MakeShape.hpp"
 #include "particles/MemoryEstimate.hpp"
 
 namespace dlm::io {
@@ -39,44 +41,34 @@ std::string body_path(const SceneConfig& c, std::size_t i) {
   return "/particles/list/" + std::to_string(i);
 }
 
-/// Half extents of a body's axis-aligned bounding box.
-std::array<double, 2> half_extent(const ParticleSpec& b) {
-  if (b.shape == "ellipse") {
-    const double c = std::cos(b.theta), s = std::sin(b.theta);
-    return {std::hypot(b.semi_major * c, b.semi_minor * s),
-            std::hypot(b.semi_major * s, b.semi_minor * c)};
+/// A body's shape and pose, from the particles module's own geometry (MakeShape.hpp).
+struct Body {
+  std::unique_ptr<particles::Shape> shape;
+  particles::Pose pose;
+  double lo[2], hi[2];  ///< axis-aligned bounding box, cm
+};
+
+Body make_body(const SceneConfig& c, std::size_t i, const ParticleSpec& b) {
+  Body out;
+  try {
+    out.shape = particles::make_shape(b);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(c.file, body_path(c, i), "shape \"" + b.shape.name + "\": " + e.what());
   }
-  return {b.radius, b.radius};
-}
-
-/// Implicit form of the body: < 1 strictly inside, 1 on the boundary.
-double implicit(const ParticleSpec& b, double x, double y) {
-  const double dx = x - b.x, dy = y - b.y;
-  if (b.shape != "ellipse") return (dx * dx + dy * dy) / (b.radius * b.radius);
-  const double c = std::cos(b.theta), s = std::sin(b.theta);
-  const double xl = c * dx + s * dy, yl = -s * dx + c * dy;
-  return (xl * xl) / (b.semi_major * b.semi_major) + (yl * yl) / (b.semi_minor * b.semi_minor);
-}
-
-/// True if the two bodies overlap (touching is allowed). Disks exactly; otherwise by 720
-/// boundary samples of each tested against the other (a sampled test, not exact for
-/// nearly-touching ellipses).
-bool overlap(const ParticleSpec& a, const ParticleSpec& b) {
-  if (a.shape != "ellipse" && b.shape != "ellipse")
-    return std::hypot(a.x - b.x, a.y - b.y) < (a.radius + b.radius) * (1.0 - 1e-12);
-  constexpr int n = 720;
-  for (const auto* p : {&a, &b}) {
-    const ParticleSpec& q = (p == &a) ? b : a;
-    const double ra = p->shape == "ellipse" ? p->semi_major : p->radius;
-    const double rb = p->shape == "ellipse" ? p->semi_minor : p->radius;
-    const double c = std::cos(p->theta), s = std::sin(p->theta);
-    for (int k = 0; k < n; ++k) {
-      const double t = 2.0 * std::numbers::pi * k / n;
-      const double xl = ra * std::cos(t), yl = rb * std::sin(t);
-      if (implicit(q, p->x + c * xl - s * yl, p->y + s * xl + c * yl) < 1.0 - 1e-12) return true;
+  out.pose = {Eigen::Vector2d(b.x, b.y), b.theta};
+  // Extremes along +-x, +-y: the support points of the rotated shape.
+  const double ct = std::cos(b.theta), st = std::sin(b.theta);
+  for (int d = 0; d < 2; ++d)
+    for (int sign : {-1, 1}) {
+      const Eigen::Vector2d world =
+          d == 0 ? Eigen::Vector2d(sign, 0.0) : Eigen::Vector2d(0.0, sign);
+      const Eigen::Vector2d body(ct * world.x() + st * world.y(), -st * world.x() + ct * world.y());
+      const Eigen::Vector2d q = out.shape->support_point(body);
+      const double extreme =
+          (d == 0 ? b.x : b.y) + (d == 0 ? ct * q.x() - st * q.y() : st * q.x() + ct * q.y());
+      (sign < 0 ? out.lo : out.hi)[d] = extreme;
     }
-  }
-  return false;
+  return out;
 }
 
 void check_time(const SceneConfig& c) {
@@ -113,34 +105,40 @@ void check_fluid_mesh(const SceneConfig& c) {
 
 void check_bodies(SceneConfig& c) {
   const auto& p = *c.scene.particles;
-  const auto& bodies = p.bodies;
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    const auto& b = bodies[i];
-    const auto e = half_extent(b);
-    if (b.x - e[0] < 0.0 || b.x + e[0] > p.lx || b.y - e[1] < 0.0 || b.y + e[1] > p.ly)
+  const auto& specs = p.bodies;
+  std::vector<Body> bodies;
+  bodies.reserve(specs.size());
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const auto& b = specs[i];
+    bodies.push_back(make_body(c, i, b));
+    const Body& q = bodies.back();
+    if (q.lo[0] < 0.0 || q.hi[0] > p.lx || q.lo[1] < 0.0 || q.hi[1] > p.ly)
       throw ConfigError(c.file, body_path(c, i),
-                        b.shape + " at (" + fmt(b.x) + ", " + fmt(b.y) +
+                        b.shape.name + " at (" + fmt(b.x) + ", " + fmt(b.y) +
                             ") crosses a wall of the domain [0, " + fmt(p.lx) + "] x [0, " +
                             fmt(p.ly) + "]");
-    const double size = b.shape == "ellipse" ? std::min(b.semi_major, b.semi_minor) : b.radius;
+    // The body's thinnest half-width about its centre: the distance to its boundary.
+    const double size = -q.shape->signed_distance(Eigen::Vector2d::Zero());
     if (p.mesh_h > size)
       throw ConfigError(c.file, "/particles/mesh_h",
-                        "particle mesh size " + fmt(p.mesh_h) + " exceeds the smallest semi-axis " +
-                            fmt(size) + " of body " + std::to_string(i) + " (" + body_path(c, i) +
-                            ")");
+                        "particle mesh size " + fmt(p.mesh_h) +
+                            " exceeds the distance from the centre to the boundary " + fmt(size) +
+                            " of body " + std::to_string(i) + " (" + body_path(c, i) + ")");
   }
-  // Sweep and prune on x: O(N log N) for scattered bodies.
+  // Sweep and prune on x: O(N log N) for scattered bodies; the overlap test is the particles'
+  // own contact geometry (touching is allowed).
   std::vector<std::size_t> order(bodies.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto lo = [&](std::size_t i) { return bodies[i].x - half_extent(bodies[i])[0]; };
   std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return lo(a) < lo(b); });
+            [&](std::size_t a, std::size_t b) { return bodies[a].lo[0] < bodies[b].lo[0]; });
   for (std::size_t a = 0; a < order.size(); ++a) {
-    const auto& ba = bodies[order[a]];
-    const double hi = ba.x + half_extent(ba)[0];
-    for (std::size_t b = a + 1; b < order.size() && lo(order[b]) < hi; ++b) {
+    const Body& ba = bodies[order[a]];
+    for (std::size_t b = a + 1; b < order.size() && bodies[order[b]].lo[0] < ba.hi[0]; ++b) {
       const std::size_t i = std::min(order[a], order[b]), j = std::max(order[a], order[b]);
-      if (overlap(bodies[i], bodies[j]))
+      const Body &bi = bodies[i], &bj = bodies[j];
+      if (bi.lo[1] >= bj.hi[1] || bj.lo[1] >= bi.hi[1]) continue;
+      const double scale = std::min(bi.shape->bounding_radius(), bj.shape->bounding_radius());
+      if (particles::collide(*bi.shape, bi.pose, *bj.shape, bj.pose).gap < -1e-12 * scale)
         throw ConfigError(c.file, body_path(c, j),
                           "body " + std::to_string(j) + " overlaps body " + std::to_string(i) +
                               " (" + body_path(c, i) + ")");

@@ -1,5 +1,7 @@
 #include "io/StudyConfig.hpp"
 
+#include "particles/MakeShape.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -263,7 +265,7 @@ void check_metric_on_run(const StudyConfig& s, const StudyMetric& m, const std::
                           "an event needs two different bodies below " + std::to_string(n));
       if (m.event == "kissing" || m.event == "drafting")
         for (int b : {m.body, m.other})
-          if (c.scene.particles->bodies[static_cast<std::size_t>(b)].shape != "disk")
+          if (c.scene.particles->bodies[static_cast<std::size_t>(b)].shape.name != "disk")
             throw ConfigError(s.file, mp + "/event",
                               "kissing is defined for disks (surface gap = distance - radii); "
                               "body " +
@@ -412,7 +414,7 @@ StudyConfig load_study(const std::string& file) {
     run.resolved_json = scenes.back().resolved_json;
     if (scenes.back().scene.particles)
       for (const auto& b : scenes.back().scene.particles->bodies)
-        run.radii.push_back(b.shape == "ellipse" ? b.semi_major : b.radius);
+        run.radii.push_back(particles::make_shape(b)->bounding_radius());
     s.runs.push_back(run);
     return s.runs.size() - 1;
   };

@@ -53,4 +53,11 @@ ParticleMesh Disk::make_mesh(double h) const {
   return make_ring_mesh(n_rings, radius_, radius_);
 }
 
+core::Registry<Shape>::Entry disk_shape_entry() {
+  return {"disk",
+          "circular disk of `radius`",
+          {core::positive("radius", 0.1, 1e4, "cm", "disk radius")},
+          [](const core::Parameters& p) { return std::make_unique<Disk>(p.number("radius")); }};
+}
+
 }  // namespace dlm::particles

@@ -3,6 +3,7 @@
 /// A disk of radius R centred at the body-frame origin.
 /// Area pi R^2, polar moment pi R^4 / 2 (so I_p = M R^2 / 2).
 
+#include "core/Registry.hpp"
 #include "particles/Shape.hpp"
 
 namespace dlm::particles {
@@ -30,5 +31,8 @@ class Disk final : public Shape {
  private:
   double radius_;
 };
+
+/// Registry entry "disk": parameter radius.
+core::Registry<Shape>::Entry disk_shape_entry();
 
 }  // namespace dlm::particles

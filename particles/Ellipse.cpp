@@ -124,4 +124,16 @@ ParticleMesh Ellipse::make_mesh(double h) const {
   return make_ring_mesh(n_rings, a_, b_);
 }
 
+core::Registry<Shape>::Entry ellipse_shape_entry() {
+  return {"ellipse",
+          "ellipse of `semi_major` x `semi_minor`",
+          {core::required(core::positive("semi_major", 0.0, 1e4, "cm",
+                                         "semi-axis along the body x axis (required)")),
+           core::required(core::positive("semi_minor", 0.0, 1e4, "cm",
+                                         "semi-axis along the body y axis (required)"))},
+          [](const core::Parameters& p) {
+            return std::make_unique<Ellipse>(p.number("semi_major"), p.number("semi_minor"));
+          }};
+}
+
 }  // namespace dlm::particles

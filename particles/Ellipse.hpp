@@ -7,6 +7,7 @@
 /// Geometric Tools, 2013): the closest point x = (r0 y0/(s + r0), y1/(s + 1)) with s the unique
 /// root of (r0 z0/(s + r0))^2 + (z1/(s + 1))^2 = 1, r0 = (a/b)^2, z = (y0/a, y1/b).
 
+#include "core/Registry.hpp"
 #include "particles/Shape.hpp"
 
 namespace dlm::particles {
@@ -38,5 +39,8 @@ class Ellipse final : public Shape {
   double a_;
   double b_;
 };
+
+/// Registry entry "ellipse": parameters semi_major (body x) and semi_minor (body y).
+core::Registry<Shape>::Entry ellipse_shape_entry();
 
 }  // namespace dlm::particles

@@ -1,17 +1,20 @@
 #include "particles/MakeShape.hpp"
 
-#include <stdexcept>
-
 #include "particles/Disk.hpp"
 #include "particles/Ellipse.hpp"
+#include "particles/Polygon.hpp"
 
 namespace dlm::particles {
 
-std::unique_ptr<Shape> make_shape(const ParticleSpec& b) {
-  if (b.shape == "disk") return std::make_unique<Disk>(b.radius);
-  if (b.shape == "ellipse") return std::make_unique<Ellipse>(b.semi_major, b.semi_minor);
-  throw std::invalid_argument("shape = \"" + b.shape +
-                              "\": valid shapes are \"disk\", \"ellipse\"");
+const ShapeRegistry& shape_registry() {
+  static const ShapeRegistry registry(
+      "shape", "particles.list.*.shape",
+      {disk_shape_entry(), ellipse_shape_entry(), polygon_shape_entry()});
+  return registry;
+}
+
+std::unique_ptr<Shape> make_shape(const ParticleSpec& spec) {
+  return shape_registry().make(spec.shape);
 }
 
 }  // namespace dlm::particles

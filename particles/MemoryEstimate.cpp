@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "particles/MakeShape.hpp"
 #include "particles/ParticleIntegrator.hpp"
 
 namespace dlm::particles {
@@ -12,7 +13,7 @@ std::size_t estimate_memory_bytes(const ParticleOptions& options) {
   const double h = options.mesh_h > 0.0 ? options.mesh_h : 1.0;
   double mesh_bytes = 0.0;
   for (const ParticleSpec& b : options.bodies) {
-    const double r = b.shape == "ellipse" ? std::max(b.semi_major, b.semi_minor) : b.radius;
+    const double r = make_shape(b)->bounding_radius();
     const double rings = std::max(1.0, std::ceil(std::max(r, 0.0) / h + 0.5));
     const double nodes = 1.0 + 3.0 * rings * (rings + 1.0);
     const double tris = 6.0 * rings * rings;

@@ -14,17 +14,16 @@ namespace dlm::particles {
 
 /// One body as the scene describes it at t = start.
 struct ParticleSpec {
-  std::string shape = "disk";  ///< "disk" | "ellipse"
-  double x = 1.0;              ///< centre, cm
-  double y = 1.0;              ///< centre, cm
-  double theta = 0.0;          ///< angle of the body frame, rad (ellipse: major axis)
-  double radius = 0.1;         ///< disk radius, cm
-  double semi_major = 0.0;     ///< ellipse semi-axis along the body x axis, cm
-  double semi_minor = 0.0;     ///< ellipse semi-axis along the body y axis, cm
-  double density = 1.01;       ///< rho_s, g/cm^3
-  double u = 0.0;              ///< initial velocity, cm/s
-  double v = 0.0;              ///< initial velocity, cm/s
-  double omega = 0.0;          ///< initial angular velocity, rad/s (counter-clockwise)
+  /// Shape and its own parameters (particles/MakeShape.hpp registry: disk radius 0.1 cm by
+  /// default, ellipse semi-axes, polygon vertices).
+  core::ModelChoice shape{"disk", {}};
+  double x = 1.0;         ///< centre (centre of mass), cm
+  double y = 1.0;         ///< centre, cm
+  double theta = 0.0;     ///< angle of the body frame, rad (ellipse: major axis)
+  double density = 1.01;  ///< rho_s, g/cm^3
+  double u = 0.0;         ///< initial velocity, cm/s
+  double v = 0.0;         ///< initial velocity, cm/s
+  double omega = 0.0;     ///< initial angular velocity, rad/s (counter-clockwise)
 };
 
 /// Particle integrator (Eqs. 25-27): the model with its own parameters (particles/

@@ -4,6 +4,7 @@
 #include "particles/MakeShape.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <stdexcept>
@@ -14,6 +15,37 @@ namespace dlm::particles {
 namespace {
 std::string key(int i, const char* name) {
   return "particles.bodies[" + std::to_string(i) + "]." + name;
+}
+}  // namespace
+
+namespace {
+/// The shape's name and parameter values, exactly (hex floats): bodies with equal keys share
+/// one particle mesh.
+std::string shape_key(const core::ModelChoice& shape) {
+  std::string k = shape.name;
+  char buf[40];
+  const auto& entry = shape_registry().at(shape.name);
+  const core::Parameters values =
+      core::Parameters::with_defaults(entry.parameters, shape.parameters);
+  for (const auto& [name, value] : values.values()) {
+    k += ";" + name + "=";
+    if (const double* d = std::get_if<double>(&value)) {
+      std::snprintf(buf, sizeof buf, "%a", *d);
+      k += buf;
+    } else if (const long* l = std::get_if<long>(&value)) {
+      k += std::to_string(*l);
+    } else if (const auto* list = std::get_if<std::vector<double>>(&value)) {
+      for (double x : *list) {
+        std::snprintf(buf, sizeof buf, "%a,", x);
+        k += buf;
+      }
+    } else if (const bool* f = std::get_if<bool>(&value)) {
+      k += *f ? "1" : "0";
+    } else {
+      k += std::get<std::string>(value);
+    }
+  }
+  return k;
 }
 }  // namespace
 
@@ -31,24 +63,18 @@ ParticleSystem::ParticleSystem(const ParticleOptions& options) : options_(option
   inertia_.resize(n);
   density_.resize(n);
   bounding_.resize(n);
-  std::map<std::tuple<int, double, double>, int> mesh_index;
+  std::map<std::string, int> mesh_index;  // one mesh per distinct shape and parameters
   for (int i = 0; i < n; ++i) {
     const ParticleSpec& b = options.bodies[i];
     for (double v : {b.x, b.y, b.theta, b.u, b.v, b.omega, b.density}) {
       if (!std::isfinite(v)) throw std::invalid_argument(key(i, "*") + ": non-finite value");
     }
-    if (b.shape != "disk" && b.shape != "ellipse")
-      throw std::invalid_argument(key(i, "shape") + " = \"" + b.shape +
-                                  "\": valid shapes are \"disk\", \"ellipse\"");
-    const std::tuple<int, double, double> mesh_key =
-        b.shape == "disk" ? std::tuple<int, double, double>{0, b.radius, 0.0}
-                          : std::tuple<int, double, double>{1, b.semi_major, b.semi_minor};
     try {
       shapes_.push_back(make_shape(b));
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(key(i, b.shape == "disk" ? "radius" : "semi_major") + ": " +
-                                  e.what());
+      throw std::invalid_argument(key(i, "shape") + " \"" + b.shape.name + "\": " + e.what());
     }
+    const std::string mesh_key = shape_key(b.shape);
     if (!(b.density > 0.0)) {
       throw std::invalid_argument(key(i, "density") + " = " + std::to_string(b.density) +
                                   ": must be > 0");

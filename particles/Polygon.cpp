@@ -215,4 +215,25 @@ ParticleMesh Polygon::make_mesh(double h) const {
   return make_polygon_mesh(vertices_, h);
 }
 
+core::Registry<Shape>::Entry polygon_shape_entry() {
+  return {"polygon",
+          "convex polygon of `vertices` (centroid at the body centre)",
+          {core::required(core::number_list(
+              "vertices", 6, -1e4, 1e4, "cm",
+              "(required) x0, y0, x1, y1, ...: at least 3 vertices in order along the "
+              "boundary, strictly convex; shifted so that the centroid is the "
+              "body centre (x, y)"))},
+          [](const core::Parameters& p) {
+            const std::vector<double>& xy = p.list("vertices");
+            if (xy.size() % 2 != 0)
+              throw std::invalid_argument(
+                  "polygon vertices: an even count of numbers (x, y pairs) "
+                  "is needed, got " +
+                  std::to_string(xy.size()));
+            std::vector<Eigen::Vector2d> v;
+            for (std::size_t k = 0; k + 1 < xy.size(); k += 2) v.emplace_back(xy[k], xy[k + 1]);
+            return std::make_unique<Polygon>(std::move(v));
+          }};
+}
+
 }  // namespace dlm::particles

@@ -12,6 +12,7 @@
 /// The boundary is parametrised by arc length: s in [0, 2 pi) (the Shape contract) runs the
 /// perimeter counter-clockwise from vertex 0, periodic in s.
 
+#include "core/Registry.hpp"
 #include "particles/Shape.hpp"
 
 #include <vector>
@@ -70,5 +71,9 @@ class Polygon final : public Shape {
   double polar_moment_ = 0.0;
   double bounding_radius_ = 0.0;
 };
+
+/// Registry entry "polygon": parameter vertices [x0, y0, x1, y1, ...] (cm, >= 3 vertices, any
+/// origin: the body centre (x, y) of the scene is the centroid).
+core::Registry<Shape>::Entry polygon_shape_entry();
 
 }  // namespace dlm::particles

@@ -55,7 +55,7 @@ coupler::SceneOptions stokes() {
   particles::ParticleSpec b;
   b.x = 1.0;
   b.y = 3.5;
-  b.radius = 0.2;
+  b.shape.parameters.set("radius", 0.2);
   b.density = 1.1;
   p.bodies = {b};
   s.particles = p;

@@ -26,7 +26,7 @@ ParticleOptions packing(int n) {
   std::uniform_real_distribution<double> jitter(-0.002, 0.002), vel(-1.0, 1.0);
   for (int k = 0; k < n; ++k) {
     ParticleSpec s;
-    s.radius = r;
+    s.shape.parameters.set("radius", r);
     s.x = pitch * (1 + k % per_row) + jitter(rng);
     s.y = pitch * (1 + k / per_row) + jitter(rng);
     s.u = vel(rng);

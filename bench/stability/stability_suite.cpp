@@ -70,6 +70,7 @@
 #include "io/ConfigError.hpp"
 #include "io/SceneConfig.hpp"
 #include "particles/CollisionModel.hpp"
+#include "particles/MakeShape.hpp"
 
 namespace {
 
@@ -281,22 +282,16 @@ struct Body {
   double r = 0.0, rho = 0.0, mass = 0.0, inertia = 0.0, area = 0.0;
 };
 
-/// Disk: A = pi r^2, I = M r^2 / 2; ellipse: A = pi a b, I = M (a^2 + b^2) / 4 (rigid-body
-/// moments of a uniform disk and ellipse about the centre).
+/// Area, mass and moment of inertia from the particles module's own shape (MakeShape.hpp).
 Body make_body(const dlm::particles::ParticleSpec& s) {
   Body b;
   b.rho = s.density;
-  if (s.shape == "ellipse") {
-    b.area = std::numbers::pi * s.semi_major * s.semi_minor;
-    b.mass = b.rho * b.area;
-    b.inertia = b.mass * (s.semi_major * s.semi_major + s.semi_minor * s.semi_minor) / 4.0;
-    b.r = std::min(s.semi_major, s.semi_minor);  // gaps below use disks only (the suite's)
-  } else {
-    b.area = std::numbers::pi * s.radius * s.radius;
-    b.mass = b.rho * b.area;
-    b.inertia = 0.5 * b.mass * s.radius * s.radius;
-    b.r = s.radius;
-  }
+  const auto shape = dlm::particles::make_shape(s);
+  b.area = shape->area();
+  b.mass = shape->mass(b.rho);
+  b.inertia = shape->moment_of_inertia(b.rho);
+  // Gaps below use disks only (the suite's): the distance from the centre to the boundary.
+  b.r = -shape->signed_distance(Eigen::Vector2d::Zero());
   return b;
 }
 

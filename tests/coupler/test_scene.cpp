@@ -178,9 +178,9 @@ TEST(Scene, LightAndHeavyBodiesStayStableAndRigid) {
 TEST(Scene, TiltedEllipseFeelsATorque) {
   auto s = channel(1.0 / 32, 1.0 / 24, 0.3);
   auto& b = s.particles->bodies[0];
-  b.shape = "ellipse";
-  b.semi_major = 0.2;
-  b.semi_minor = 0.1;
+  b.shape.name = "ellipse";
+  b.shape.parameters.set("semi_major", 0.2);
+  b.shape.parameters.set("semi_minor", 0.1);
   b.theta = std::atan(1.0);
   coupler::Scene scene(s);
   run(scene, 30);
@@ -253,7 +253,7 @@ double stokes_settling_speed(const std::string& coupling, double alpha, double d
   particles::ParticleSpec b;
   b.x = 0.5;
   b.y = 1.5;
-  b.radius = 0.1;
+  b.shape.parameters.set("radius", 0.1);
   b.density = 1.1;
   p.bodies = {b};
   s.particles = p;

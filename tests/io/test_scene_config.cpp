@@ -30,7 +30,7 @@ TEST(SceneConfig, DefaultsAreFilledAndDrySceneHasNoFluid) {
   ASSERT_TRUE(c.scene.particles.has_value());
   const auto& p = *c.scene.particles;
   ASSERT_EQ(p.bodies.size(), 1u);
-  EXPECT_EQ(p.bodies[0].shape, "disk");
+  EXPECT_EQ(p.bodies[0].shape.name, "disk");
   EXPECT_DOUBLE_EQ(p.bodies[0].density, 1.01);
   EXPECT_DOUBLE_EQ(p.lx, 1.0);
   EXPECT_DOUBLE_EQ(p.gravity[1], -981.0);
@@ -101,7 +101,7 @@ TEST(SceneConfig, OverridesReplaceAndAddKeys) {
                              {"time.dt=0.005", "particles.list.0.radius=0.2",
                               "particles.integrator.model=cvode", "name=other"});
   EXPECT_DOUBLE_EQ(c.scene.time.dt, 0.005);
-  EXPECT_DOUBLE_EQ(c.scene.particles->bodies[0].radius, 0.2);
+  EXPECT_DOUBLE_EQ(c.scene.particles->bodies[0].shape.parameters.number("radius"), 0.2);
   EXPECT_EQ(c.scene.particles->integrator.model.name, "cvode");
   EXPECT_EQ(c.scene.name, "other");
 }
@@ -133,6 +133,54 @@ TEST(SceneConfig, ModelParametersAreReadThroughTheRegistry) {
                ConfigError);  // the chosen model's key is range-checked: (0, 1]
 }
 
+TEST(SceneConfig, PolygonBodiesInlineAndFromCsvUseTheParticlesGeometry) {
+  // A square of side 0.2 (vertices relative to any origin; the centroid is put at (x, y)).
+  const std::string square = R"({"name": "p", "domain": {"lx": 1, "ly": 1},
+    "time": {"end": 1, "dt": 0.01}, "particles": {"mesh_h": 0.02, "list": [
+      {"shape": "polygon", "vertices": [0, 0, 0.2, 0, 0.2, 0.2, 0, 0.2], "x": 0.5, "y": 0.5,
+       "theta": 0.3}]}})";
+  const auto c = parse_scene(square, "p.json");
+  const auto& b = c.scene.particles->bodies[0];
+  EXPECT_EQ(b.shape.name, "polygon");
+  EXPECT_EQ(b.shape.parameters.list("vertices").size(), 8u);
+  EXPECT_FALSE(b.shape.parameters.has("radius"));
+  // Wall test by the rotated square's support points: at x = 0.1 its corner (half diagonal
+  // 0.1414 at 45 deg, here 0.1 (cos 0.3 + sin 0.3) = 0.125) crosses x = 0.
+  EXPECT_THROW(parse_scene(square, "p.json", {"particles.list.0.x=0.12"}), ConfigError);
+  EXPECT_NO_THROW(parse_scene(square, "p.json", {"particles.list.0.x=0.13"}));
+  // A non-convex list is refused with the polygon's own rule, at the body's path.
+  try {
+    parse_scene(square, "p.json", {"particles.list.0.vertices=[0, 0, 0.2, 0, 0.05, 0.05, 0, 0.2]"});
+    FAIL() << "reflex vertex accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "/particles/list/0");
+    EXPECT_NE(std::string(e.what()).find("convex"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_scene(square, "p.json", {"particles.list.0.vertices=[0, 0, 1, 0]"}),
+               ConfigError);  // fewer than 3 vertices (6 numbers)
+  // From CSV: the list is one cell of numbers separated by spaces; the two squares overlap.
+  const auto dir = std::filesystem::temp_directory_path() / "dlmfd_polygon_csv";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "bodies.csv") << "id,shape,x,y,vertices,density\n"
+                                    << "0,polygon,0.3,0.3,0 0 0.2 0 0.2 0.2 0 0.2,2\n"
+                                    << "1,polygon,0.45,0.3,0 0 0.2 0 0.2 0.2 0 0.2,2\n";
+  const std::string from_file = R"({"name": "q", "domain": {"lx": 1, "ly": 1},
+    "time": {"end": 1, "dt": 0.01}, "particles": {"mesh_h": 0.02, "file": "bodies.csv"}})";
+  try {
+    parse_scene(from_file, (dir / "q.json").string());
+    FAIL() << "overlapping squares accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("overlaps body 0"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir / "bodies.csv") << "id,shape,x,y,vertices,density\n"
+                                    << "0,polygon,0.3,0.3,0 0 0.2 0 0.2 0.2 0 0.2,2\n"
+                                    << "1,polygon,0.5,0.3,0 0 0.2 0 0.2 0.2 0 0.2,2\n";
+  const auto touching = parse_scene(from_file, (dir / "q.json").string());  // faces touch
+  ASSERT_EQ(touching.scene.particles->bodies.size(), 2u);
+  EXPECT_EQ(touching.scene.particles->bodies[1].shape.parameters.list("vertices")[2], 0.2);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SceneConfig, OverrideWithoutEqualsIsRejected) {
   EXPECT_THROW(parse_scene(kDry, "t.json", {"time.dt"}), ConfigError);
 }
@@ -158,7 +206,7 @@ TEST(SceneConfig, BodiesFromCsvFileAreCheckedLikeInlineOnes) {
     "particles": {"file": "bodies.csv"}})";
   const auto c = parse_scene(scene, (dir / "s.json").string());
   ASSERT_EQ(c.scene.particles->bodies.size(), 2u);
-  EXPECT_DOUBLE_EQ(c.scene.particles->bodies[1].radius, 0.05);
+  EXPECT_DOUBLE_EQ(c.scene.particles->bodies[1].shape.parameters.number("radius"), 0.05);
   EXPECT_DOUBLE_EQ(c.scene.particles->bodies[1].density, 2.0);
 
   std::ofstream(dir / "bad.csv") << "id,shape,x,y,radius\n0,disk,0.3,0.3,-1\n";

@@ -20,10 +20,10 @@ namespace {
 
 ParticleSpec disk(double x, double y, double r, double u = 0.0, double v = 0.0) {
   ParticleSpec s;
-  s.shape = "disk";
+  s.shape.name = "disk";
   s.x = x;
   s.y = y;
-  s.radius = r;
+  s.shape.parameters.set("radius", r);
   s.u = u;
   s.v = v;
   return s;
@@ -31,11 +31,11 @@ ParticleSpec disk(double x, double y, double r, double u = 0.0, double v = 0.0) 
 
 ParticleSpec ellipse(double x, double y, double a, double b, double theta) {
   ParticleSpec s;
-  s.shape = "ellipse";
+  s.shape.name = "ellipse";
   s.x = x;
   s.y = y;
-  s.semi_major = a;
-  s.semi_minor = b;
+  s.shape.parameters.set("semi_major", a);
+  s.shape.parameters.set("semi_minor", b);
   s.theta = theta;
   return s;
 }

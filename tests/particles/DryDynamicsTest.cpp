@@ -16,7 +16,7 @@ ParticleSpec disk(double x, double y, double r, double u, double v) {
   ParticleSpec s;
   s.x = x;
   s.y = y;
-  s.radius = r;
+  s.shape.parameters.set("radius", r);
   s.u = u;
   s.v = v;
   s.density = 1.0;
@@ -185,9 +185,9 @@ ParticleOptions random_scene(int n, std::uint32_t seed) {
     const double y = 0.15 + 0.15 * (k / per_row) + uj(rng);
     ParticleSpec s = disk(x, y, 0.04, uv(rng), uv(rng));
     if (k % 5 == 0) {
-      s.shape = "ellipse";
-      s.semi_major = 0.05;
-      s.semi_minor = 0.03;
+      s.shape.name = "ellipse";
+      s.shape.parameters.set("semi_major", 0.05);
+      s.shape.parameters.set("semi_minor", 0.03);
       s.theta = ux(rng);
     }
     o.bodies.push_back(s);
@@ -213,20 +213,20 @@ TEST(DryDynamics, DeterministicBitForBit) {
 TEST(ParticleSystem, ValidatesInput) {
   ParticleOptions o;
   o.bodies = {disk(1.0, 1.0, 0.1, 0, 0)};
-  o.bodies[0].shape = "square";
+  o.bodies[0].shape.name = "square";
   try {
     ParticleSystem s(o);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("particles.bodies[0].shape"), std::string::npos);
   }
-  o.bodies[0].shape = "disk";
+  o.bodies[0].shape.name = "disk";
   o.bodies[0].x = 0.05;  // sticks out of the left wall
   EXPECT_THROW(ParticleSystem{o}, std::invalid_argument);
   o.bodies[0].x = 1.0;
-  o.bodies[0].radius = -1.0;
+  o.bodies[0].shape.parameters.set("radius", -1.0);
   EXPECT_THROW(ParticleSystem{o}, std::invalid_argument);
-  o.bodies[0].radius = 0.1;
+  o.bodies[0].shape.parameters.set("radius", 0.1);
   o.bodies[0].density = 0.0;
   EXPECT_THROW(ParticleSystem{o}, std::invalid_argument);
   o.bodies[0].density = 1.0;

@@ -17,14 +17,14 @@ namespace {
 
 ParticleSpec body(const std::string& shape, double x, double y, double u, double v) {
   ParticleSpec s;
-  s.shape = shape;
+  s.shape.name = shape;
   s.x = x;
   s.y = y;
   s.u = u;
   s.v = v;
-  s.radius = 0.1;
-  s.semi_major = 0.15;
-  s.semi_minor = 0.07;
+  s.shape.parameters.set("radius", 0.1);
+  s.shape.parameters.set("semi_major", 0.15);
+  s.shape.parameters.set("semi_minor", 0.07);
   s.theta = 0.3;
   s.omega = 2.0;
   return s;
