@@ -1,6 +1,7 @@
 # dlmfd: DLM/FD simulation of rigid particles in viscous fluids.
 # One library target per module folder; arrows point down: fluid and particles know nothing of
-# each other, coupler links both, io links all three, the CLI (app/) wires everything.
+# each other, coupler links both, io (formats) links the coupler, study links io, and the CLI
+# (app/, the `dlmfd` executable) wires everything. The build enforces the graph (cmake/DlmModule.cmake).
 cmake_minimum_required(VERSION 3.22)
 project(dlmfd VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -44,11 +45,17 @@ if(NOT DLMFD_GIT_DESCRIBE)
   set(DLMFD_GIT_DESCRIBE "unknown")
 endif()
 
-add_subdirectory(core)
-add_subdirectory(fluid)
-add_subdirectory(particles)
-add_subdirectory(coupler)
-add_subdirectory(io)
+# The module graph (DESIGN.md section 1): each module may link only its DEPS and sees only their
+# headers (and, through their PUBLIC links, their dependencies'). scripts/check-deps reads these
+# lines to check every #include. A folder that does not exist yet is skipped.
+include(cmake/DlmModule.cmake)
+dlm_module(NAME core)
+dlm_module(NAME fluid DEPS core)
+dlm_module(NAME particles DEPS core)
+dlm_module(NAME coupler DEPS fluid particles)
+dlm_module(NAME io DEPS coupler)
+dlm_module(NAME study DEPS io)
+dlm_module(NAME app TARGET dlmfd DEPS io study)
 
 if(DLMFD_BUILD_TESTS)
   enable_testing()

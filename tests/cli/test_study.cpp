@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "io/StudyConfig.hpp"
+#include "study/StudyConfig.hpp"
 #include "tests/cli/Shell.hpp"
 
 namespace {
@@ -373,7 +373,7 @@ TEST(StudyConfigs, EveryShippedStudyIsValid) {
   for (const auto& e : fs::directory_iterator(std::string(DLMFD_SOURCE_DIR) + "/configs/studies")) {
     if (e.path().extension() != ".json") continue;
     EXPECT_NO_THROW({
-      const auto s = dlm::io::load_study(e.path().string());
+      const auto s = dlm::study::load_study(e.path().string());
       EXPECT_GE(s.runs.size(), 4u) << e.path();
       EXPECT_FALSE(s.description.empty()) << e.path();
     }) << e.path();
@@ -386,7 +386,7 @@ TEST(StudyKeys, DocsStudiesMdHoldsTheGeneratedKeyReference) {
   std::ifstream in(std::string(DLMFD_SOURCE_DIR) + "/docs/studies.md");
   std::stringstream ss;
   ss << in.rdbuf();
-  EXPECT_NE(ss.str().find(dlm::io::study_reference_markdown()), std::string::npos)
+  EXPECT_NE(ss.str().find(dlm::study::study_reference_markdown()), std::string::npos)
       << "docs/studies.md is out of date: paste `dlmfd study --keys` into its key section";
 }
 

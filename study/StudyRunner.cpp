@@ -1,4 +1,4 @@
-#include "io/StudyRunner.hpp"
+#include "study/StudyRunner.hpp"
 
 #include <fcntl.h>
 #include <sched.h>
@@ -23,7 +23,11 @@
 
 extern char** environ;
 
-namespace dlm::io {
+namespace dlm::study {
+
+using io::Json;
+using io::utc_now;
+using io::write_file_atomically;
 
 namespace {
 
@@ -264,4 +268,4 @@ std::vector<RunOutcome> StudyRunner::run() {
   return out;
 }
 
-}  // namespace dlm::io
+}  // namespace dlm::study

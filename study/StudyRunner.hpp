@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "io/StudyConfig.hpp"
+#include "study/StudyConfig.hpp"
 
-namespace dlm::io {
+namespace dlm::study {
 
 /// What became of one run.
 struct RunOutcome {
@@ -56,4 +56,4 @@ class StudyRunner {
 /// Number of CPUs this process may run on (sched_getaffinity; at least 1).
 int available_cpus();
 
-}  // namespace dlm::io
+}  // namespace dlm::study

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "io/StudyConfig.hpp"
-#include "io/StudyRunner.hpp"
+#include "study/StudyConfig.hpp"
+#include "study/StudyRunner.hpp"
 
-namespace dlm::io {
+namespace dlm::study {
 
 struct MetricResult {
   double value = std::numeric_limits<double>::quiet_NaN();
@@ -47,4 +47,4 @@ StudyResults evaluate_study(const StudyConfig& study, const std::vector<RunOutco
 void write_study_tables(const StudyConfig& study, const std::vector<RunOutcome>& outcomes,
                         const StudyResults& results, const std::string& dir);
 
-}  // namespace dlm::io
+}  // namespace dlm::study

@@ -1,4 +1,4 @@
-#include "io/StudyMetrics.hpp"
+#include "study/StudyMetrics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace dlm::io {
+namespace dlm::study {
 
 namespace {
 
@@ -334,4 +334,4 @@ double observed_order(const std::vector<double>& p, const std::vector<double>& e
   return sxx > 0.0 ? sxy / sxx : kNaN;
 }
 
-}  // namespace dlm::io
+}  // namespace dlm::study

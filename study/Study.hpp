@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-namespace dlm::io {
+namespace dlm::study {
 
 /// Runs the `study` command with its arguments (after the word `study`); returns the exit code.
 /// Throws ConfigError on bad arguments or bad input.
 int study_command(const std::vector<std::string>& args);
 
-}  // namespace dlm::io
+}  // namespace dlm::study

@@ -1,4 +1,4 @@
-#include "io/Study.hpp"
+#include "study/Study.hpp"
 
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -14,11 +14,17 @@
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
 #include "io/RunRecord.hpp"
-#include "io/StudyConfig.hpp"
-#include "io/StudyReport.hpp"
-#include "io/StudyRunner.hpp"
+#include "study/StudyConfig.hpp"
+#include "study/StudyReport.hpp"
+#include "study/StudyRunner.hpp"
 
-namespace dlm::io {
+namespace dlm::study {
+
+using io::ConfigError;
+using io::Json;
+using io::utc_now;
+using io::version_string;
+using io::write_file_atomically;
 
 namespace {
 
@@ -194,4 +200,4 @@ int study_command(const std::vector<std::string>& argv) {
   return runner.interrupted() ? 1 : 0;
 }
 
-}  // namespace dlm::io
+}  // namespace dlm::study

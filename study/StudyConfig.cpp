@@ -1,4 +1,4 @@
-#include "io/StudyConfig.hpp"
+#include "study/StudyConfig.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -11,7 +11,18 @@
 #include "io/JsonReader.hpp"
 #include "io/SceneConfig.hpp"
 
-namespace dlm::io {
+namespace dlm::study {
+
+using io::Choice;
+using io::ConfigError;
+using io::format_number;
+using io::Json;
+using io::JsonReader;
+using io::load_scene;
+using io::parse_json_object;
+using io::Range;
+using io::ReadContext;
+using io::SceneConfig;
 
 namespace {
 
@@ -479,4 +490,4 @@ std::string study_reference_markdown() {
   return md;
 }
 
-}  // namespace dlm::io
+}  // namespace dlm::study

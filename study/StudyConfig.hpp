@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-namespace dlm::io {
+namespace dlm::study {
 
 /// One run of the ladder.
 struct StudyRun {
@@ -112,4 +112,4 @@ std::string study_reference_markdown();
 /// returns the value as JSON text, or "" if absent.
 std::string scene_value(const std::string& resolved_json, const std::string& key_path);
 
-}  // namespace dlm::io
+}  // namespace dlm::study

@@ -1,4 +1,4 @@
-#include "io/RunDriver.hpp"
+#include "app/RunDriver.hpp"
 
 #include <unistd.h>
 
@@ -23,7 +23,15 @@
 #include "particles/ParticleFailure.hpp"
 #include "particles/ParticleSystem.hpp"
 
-namespace dlm::io {
+namespace dlm::app {
+
+using io::FieldWriter;
+using io::ProbeWriter;
+using io::RunRecord;
+using io::TrajectoryWriter;
+using io::utc_now;
+using io::write_checkpoint;
+using io::write_run_record;
 
 namespace {
 
@@ -89,7 +97,7 @@ class Progress {
 
 }  // namespace
 
-int run_scene(const SceneConfig& config, const RunControl& control) {
+int run_scene(const io::SceneConfig& config, const RunControl& control) {
   namespace fs = std::filesystem;
   const auto t0 = Clock::now();
   RunRecord record;
@@ -205,4 +213,4 @@ int run_scene(const SceneConfig& config, const RunControl& control) {
   return code;
 }
 
-}  // namespace dlm::io
+}  // namespace dlm::app

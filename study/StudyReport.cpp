@@ -1,4 +1,4 @@
-#include "io/StudyReport.hpp"
+#include "study/StudyReport.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,9 +8,14 @@
 
 #include "io/JsonReader.hpp"
 #include "io/RunRecord.hpp"
-#include "io/StudyMetrics.hpp"
+#include "study/StudyMetrics.hpp"
 
-namespace dlm::io {
+namespace dlm::study {
+
+using io::format_number;
+using io::utc_now;
+using io::version_string;
+using io::write_file_atomically;
 
 namespace {
 
@@ -266,4 +271,4 @@ void write_study_tables(const StudyConfig& s, const std::vector<RunOutcome>& out
   write_file_atomically((fs::path(dir) / "study.md").string(), md);
 }
 
-}  // namespace dlm::io
+}  // namespace dlm::study

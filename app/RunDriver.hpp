@@ -18,15 +18,15 @@
 #include "io/Checkpoint.hpp"
 #include "io/SceneConfig.hpp"
 
-namespace dlm::io {
+namespace dlm::app {
 
 struct RunControl {
-  std::string dir;                    ///< output folder (exists)
-  bool quiet = false;                 ///< no progress lines
-  std::optional<Checkpoint> restart;  ///< continue from this state (checked against the scene)
+  std::string dir;                        ///< output folder (exists)
+  bool quiet = false;                     ///< no progress lines
+  std::optional<io::Checkpoint> restart;  ///< continue from this state (checked against the scene)
 };
 
 /// Runs the scene; returns the exit code (0 done, 1 interrupted, 3 numerical failure).
-int run_scene(const SceneConfig& config, const RunControl& control);
+int run_scene(const io::SceneConfig& config, const RunControl& control);
 
-}  // namespace dlm::io
+}  // namespace dlm::app

@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "app/RunDriver.hpp"
 #include "coupler/Scene.hpp"
 #include "io/ConfigError.hpp"
-#include "io/RunDriver.hpp"
 #include "io/RunRecord.hpp"
 #include "io/SceneConfig.hpp"
-#include "io/Study.hpp"
+#include "study/Study.hpp"
 
 namespace {
 
@@ -95,7 +95,7 @@ int cmd_run(const Args& a) {
   std::string dir = !a.out.empty()               ? a.out
                     : !config.output.dir.empty() ? config.output.dir
                                                  : "runs/" + config.scene.name;
-  dlm::io::RunControl control{dir, a.quiet, std::nullopt};
+  dlm::app::RunControl control{dir, a.quiet, std::nullopt};
   if (!a.restart.empty()) {  // checked before anything is written
     control.restart = dlm::io::read_checkpoint(a.restart);
     const auto diff =
@@ -131,7 +131,7 @@ int cmd_run(const Args& a) {
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create output folder " + dir + ": " + ec.message());
 
-  return dlm::io::run_scene(config, control);
+  return dlm::app::run_scene(config, control);
 }
 
 }  // namespace
@@ -153,8 +153,8 @@ int main(int argc, char** argv) {
       std::cout << "dlmfd " << dlm::io::version_string() << "\n";
       return 0;
     }
-    if (argc >= 2 && std::string(argv[1]) == "study")  // io/Study.hpp
-      return dlm::io::study_command(std::vector<std::string>(argv + 2, argv + argc));
+    if (argc >= 2 && std::string(argv[1]) == "study")  // study/Study.hpp
+      return dlm::study::study_command(std::vector<std::string>(argv + 2, argv + argc));
     const Args a = parse_args(argc, argv);
     if (a.command == "keys") {
       std::cout << dlm::io::config_reference_markdown();

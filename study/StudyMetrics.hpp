@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "io/StudyConfig.hpp"
+#include "study/StudyConfig.hpp"
 
-namespace dlm::io {
+namespace dlm::study {
 
 /// Time series of one body: rows t, x, y, theta, u, v, omega (particles.csv order).
 using BodySeries = std::vector<std::array<double, 7>>;
@@ -44,4 +44,4 @@ double metric_error(const StudyMetric& m, const RunOutputs& run, const RunOutput
 /// observed order of convergence); NaN with fewer than two such points or a single p.
 double observed_order(const std::vector<double>& p, const std::vector<double>& e);
 
-}  // namespace dlm::io
+}  // namespace dlm::study
