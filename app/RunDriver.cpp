@@ -2,8 +2,6 @@
 
 #include <unistd.h>
 
-#include <csignal>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +20,7 @@
 #include "io/TrajectoryWriter.hpp"
 #include "particles/ParticleFailure.hpp"
 #include "particles/ParticleSystem.hpp"
+#include "study/Process.hpp"
 
 namespace dlm::app {
 
@@ -36,32 +35,6 @@ using io::write_run_record;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-volatile std::sig_atomic_t g_stop_signal = 0;
-extern "C" void request_stop(int sig) {
-  g_stop_signal = sig;
-}
-
-/// Installs SIGINT/SIGTERM handlers for the run and restores the previous ones.
-class StopOnSignal {
- public:
-  StopOnSignal() {
-    g_stop_signal = 0;
-    old_int_ = std::signal(SIGINT, request_stop);
-    old_term_ = std::signal(SIGTERM, request_stop);
-  }
-  ~StopOnSignal() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-  StopOnSignal(const StopOnSignal&) = delete;
-  StopOnSignal& operator=(const StopOnSignal&) = delete;
-  int signal() const { return g_stop_signal; }
-
- private:
-  void (*old_int_)(int);
-  void (*old_term_)(int);
-};
 
 /// Progress: a rewritten line on a terminal, a line per 10% in a pipe, nothing when quiet.
 class Progress {
@@ -147,7 +120,9 @@ int run_scene(const io::SceneConfig& config, const RunControl& control) {
   const long first = scene.step_index();
   Progress progress(n_steps - first, control.quiet);
   int code = 0;
-  StopOnSignal stop;
+  // SIGINT / SIGTERM: the loop stops after the current step (interrupted system calls resume,
+  // so the outputs being written are not disturbed).
+  study::StopSignals stop(study::StopSignals::Restart::syscalls);
   write_outputs();
   coupler::SceneState last_good;
   try {

@@ -1,10 +1,7 @@
 #include "study/Study.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +11,7 @@
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
 #include "io/RunRecord.hpp"
+#include "study/Process.hpp"
 #include "study/StudyConfig.hpp"
 #include "study/StudyReport.hpp"
 #include "study/StudyRunner.hpp"
@@ -118,34 +116,22 @@ std::string plot(const std::string& script, const std::string& dir) {
   else
     python = "python3";
   const std::string log = (fs::path(dir) / "plot.log").string();
-  std::vector<std::string> args = {python, script, dir};
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return "cannot write " + log;
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fd);
-    return "fork failed";
+  ChildSpec spec;
+  spec.argv = {python, script, dir};
+  spec.search_path = true;
+  spec.stdout_file = spec.stderr_file = log;
+  ChildExit exit;
+  try {
+    exit = wait_child(spawn(spec));
+  } catch (const std::exception& e) {
+    return e.what();
   }
-  if (pid == 0) {
-    dup2(fd, 1);
-    dup2(fd, 2);
-    execvp(argv[0], argv.data());
-    _exit(127);
-  }
-  close(fd);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  if (exit.exit_code == 0) return "";
   std::ifstream in(log);
   std::string line, last;
   while (std::getline(in, line))
     if (!line.empty()) last = line;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127 && last.empty())
-    return "cannot run " + python;
+  if (exit.exit_code == 127 && last.empty()) return "cannot run " + python;
   return python + " " + script + ": " + (last.empty() ? "failed" : last) + " (see " + log + ")";
 }
 

@@ -9,6 +9,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "study/Csv.hpp"
+
 namespace dlm::study {
 
 namespace {
@@ -18,40 +20,9 @@ namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kTimeTol = 1e-9;  // s: output times are sums of dt, compare with slack
 
-/// Rows of numbers of a CSV file whose first line must be `header`.
+/// Rows of numbers of a CSV file whose first line must be `header` (strict: Csv.hpp).
 std::vector<std::vector<double>> read_numbers(const fs::path& file, const std::string& header) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
-  std::string line;
-  std::getline(in, line);
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != header)
-    throw std::runtime_error(file.string() + ": header '" + line + "', expected '" + header + "'");
-  const std::size_t n_cols =
-      static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
-  std::vector<std::vector<double>> rows;
-  int line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty()) continue;
-    std::vector<double> row;
-    const char* c = line.c_str();
-    while (true) {
-      char* end = nullptr;
-      const double x = std::strtod(c, &end);
-      if (end == c) break;
-      row.push_back(x);
-      c = end;
-      if (*c != ',') break;
-      ++c;
-    }
-    if (row.size() != n_cols)
-      throw std::runtime_error(file.string() + ": line " + std::to_string(line_no) + " has " +
-                               std::to_string(row.size()) + " numbers, expected " +
-                               std::to_string(n_cols));
-    rows.push_back(std::move(row));
-  }
-  return rows;
+  return read_csv(file, header).rows;
 }
 
 int column(const std::string& quantity) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "study/Process.hpp"
 #include "study/StudyConfig.hpp"
 
 namespace dlm::study {
@@ -44,7 +45,7 @@ class StudyRunner {
 
  private:
   bool reusable(std::size_t i, RunOutcome& outcome) const;
-  void finish(std::size_t i, int wait_status, double wall, long max_rss_kib, RunOutcome& o) const;
+  void finish(std::size_t i, const ChildExit& exit, RunOutcome& o) const;
 
   const StudyConfig& study_;
   std::string dir_;
@@ -52,8 +53,5 @@ class StudyRunner {
   bool force_, quiet_;
   bool interrupted_ = false;
 };
-
-/// Number of CPUs this process may run on (sched_getaffinity; at least 1).
-int available_cpus();
 
 }  // namespace dlm::study

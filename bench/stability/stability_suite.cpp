@@ -45,13 +45,9 @@
 // Exit code 0 if every case selected passes, 1 otherwise (2: bad command line).
 // The child runs with OMP_NUM_THREADS=1 and OMP_WAIT_POLICY=passive unless they are set.
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -64,73 +60,20 @@
 #include <numbers>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "io/ConfigError.hpp"
 #include "io/SceneConfig.hpp"
+#include "study/Csv.hpp"
+#include "study/Process.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 constexpr double kEnergyMargin = 0.05;    // fraction of E_ref (checks "energy" above)
 constexpr double kSpeedFactor = 2.0;      // driven flows: speeds <= this x the wall speed
 constexpr double kOverlapFraction = 0.1;  // overlap bound, fraction of the smaller radius
-
-// ---------------------------------------------------------------------------------------------
-// Child process with a timeout.
-
-struct ChildResult {
-  int code = -1;           ///< exit code, -1 if it did not exit normally
-  int signal = 0;          ///< terminating signal, 0 if none
-  bool timed_out = false;  ///< killed by us after the timeout
-  double seconds = 0.0;    ///< wall time
-};
-
-/// Runs argv with stdout and stderr to files, in its own process group; kills the group with
-/// SIGKILL after `timeout` seconds.
-ChildResult run_child(const std::vector<std::string>& argv, const fs::path& out_file,
-                      const fs::path& err_file, double timeout) {
-  ChildResult r;
-  const auto t0 = Clock::now();
-  const pid_t pid = fork();
-  if (pid < 0) {
-    std::perror("fork");
-    return r;
-  }
-  if (pid == 0) {
-    setpgid(0, 0);
-    const int out = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (out < 0 || err < 0) _exit(127);
-    dup2(out, 1);
-    dup2(err, 2);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  setpgid(pid, pid);
-  int status = 0;
-  for (;;) {
-    const pid_t w = waitpid(pid, &status, WNOHANG);
-    if (w == pid) break;
-    if (std::chrono::duration<double>(Clock::now() - t0).count() > timeout) {
-      kill(-pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      r.timed_out = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  return r;
-}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -160,39 +103,19 @@ std::string fmt(const char* f, double x) {
 // ---------------------------------------------------------------------------------------------
 // Reading outputs.
 
-/// A CSV file of numbers with a header line; counts cells that are not finite numbers.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  long non_finite = 0;
+/// A CSV file of numbers with a header line (study/Csv.hpp, lenient: what a killed run left is
+/// read too); cells that are not finite numbers are counted. `ok` is false if it cannot be read.
+struct Csv : dlm::study::CsvTable {
   bool ok = false;
-  int column(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-  }
 };
 
 Csv read_csv(const fs::path& file) {
   Csv c;
-  std::ifstream in(file);
-  if (!in) return c;
-  std::string line;
-  if (!std::getline(in, line)) return c;
-  std::stringstream hs(line);
-  for (std::string cell; std::getline(hs, cell, ',');) c.header.push_back(cell);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<double> row;
-    std::stringstream ls(line);
-    for (std::string cell; std::getline(ls, cell, ',');) {
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || !std::isfinite(v)) ++c.non_finite;
-      row.push_back(v);
-    }
-    c.rows.push_back(std::move(row));
+  try {
+    static_cast<dlm::study::CsvTable&>(c) = dlm::study::read_csv(file);
+    c.ok = true;
+  } catch (const std::runtime_error&) {
   }
-  c.ok = true;
   return c;
 }
 
@@ -401,10 +324,24 @@ CaseResult run_case(const fs::path& scene_file, const std::string& dlmfd, const 
   fs::remove_all(out);
   fs::create_directories(work);
   const fs::path out_log = work / (r.name + ".stdout"), err_log = work / (r.name + ".stderr");
-  const ChildResult child =
-      run_child({dlmfd, "run", scene_file.string(), "--out", out.string(), "--quiet"}, out_log,
-                err_log, timeout);
-  r.seconds = child.seconds;
+  // The child in its own process group (a timeout kills all of it), OMP_NUM_THREADS=1 and
+  // OMP_WAIT_POLICY=passive unless they are set.
+  dlm::study::ChildSpec spec;
+  spec.argv = {dlmfd, "run", scene_file.string(), "--out", out.string(), "--quiet"};
+  spec.environment =
+      dlm::study::environment_with({}, {{"OMP_NUM_THREADS", "1"}, {"OMP_WAIT_POLICY", "passive"}});
+  spec.stdout_file = out_log.string();
+  spec.stderr_file = err_log.string();
+  spec.own_process_group = true;
+  dlm::study::ChildExit child;
+  try {
+    child = dlm::study::wait_child(dlm::study::spawn(spec), timeout);
+  } catch (const std::exception& e) {
+    r.outcome = "not started";
+    r.cause = e.what();
+    return r;
+  }
+  r.seconds = child.wall_seconds;
   const std::string err = slurp(err_log);
   Check check{r};
 
@@ -419,11 +356,11 @@ CaseResult run_case(const fs::path& scene_file, const std::string& dlmfd, const 
   } else if (child.signal != 0) {
     r.outcome = "signal " + std::to_string(child.signal);
     r.cause = "crashed: " + std::string(strsignal(child.signal));
-  } else if (child.code == 0) {
+  } else if (child.exit_code == 0) {
     r.outcome = "completed";
     const bool all_steps = steps.ok && static_cast<long>(steps.rows.size()) == n_steps;
     check.add("steps", std::to_string(steps.rows.size()), std::to_string(n_steps), all_steps);
-  } else if (child.code == 3) {
+  } else if (child.exit_code == 3) {
     r.outcome = "exit 3";
     r.cause = diagnostic(err);
     const bool named = err.find("numerical failure in step") != std::string::npos &&
@@ -437,10 +374,10 @@ CaseResult run_case(const fs::path& scene_file, const std::string& dlmfd, const 
     check.add("last good state", recorded ? "saved" : "missing", "", recorded);
     loud_stop = named && recorded;
   } else {
-    r.outcome = "exit " + std::to_string(child.code);
+    r.outcome = "exit " + std::to_string(child.exit_code);
     r.cause = diagnostic(err).empty() ? err.substr(0, 300) : diagnostic(err);
   }
-  if (child.timed_out || child.signal != 0 || (child.code != 0 && child.code != 3)) {
+  if (child.timed_out || child.signal != 0 || (child.exit_code != 0 && child.exit_code != 3)) {
     r.pass = false;
     return r;
   }
@@ -745,8 +682,6 @@ int main(int argc, char** argv) {
     }
   }
   if (scenes.empty()) return usage(("no scenes in " + configs.string()).c_str());
-  setenv("OMP_NUM_THREADS", "1", 0);
-  setenv("OMP_WAIT_POLICY", "passive", 0);
 
   std::vector<CaseResult> results;
   int n_fail = 0;
