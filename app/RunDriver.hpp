@@ -1,10 +1,12 @@
 #pragma once
 /// \file RunDriver.hpp
-/// `dlmfd run`: builds the Scene, steps it from time.start (or a checkpoint) to time.end
-/// (ceil((end - start)/dt) steps in all), writes the outputs the scene asks for at the first
-/// step, every `output.every` steps (counted from time.start) and at the last step, steps.csv
-/// (solver iterations and the rigidity residual of every step), a checkpoint
-/// (checkpoint.h5) at each of those, shows progress, and records run.json.
+/// `dlmfd run`: builds the Scene and steps it with coupler::TimeLoop from time.start (or a
+/// checkpoint) to time.end (coupler::n_steps: ceil((end - start)/dt) steps in all). Observers
+/// plugged into the loop write the outputs the scene asks for at the first step, every
+/// `output.every` steps (counted from time.start) and at the last step, steps.csv (solver
+/// iterations and the rigidity residual of every step), a checkpoint (checkpoint.h5) at each of
+/// those, show progress (app/Progress.hpp) and catch SIGINT/SIGTERM (study::StopSignals); at
+/// the end run.json records the run.
 /// - Numerical failure (fluid, particles or coupling): exit code 3, a diagnostic, run.json status
 ///   "failed", the outputs so far kept and checkpoint.h5 holding the last good state (the state
 ///   before the failing step).

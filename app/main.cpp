@@ -4,9 +4,6 @@
 
 #include <unistd.h>
 
-#include <chrono>
-#include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +12,7 @@
 
 #include "app/RunDriver.hpp"
 #include "coupler/Scene.hpp"
+#include "coupler/TimeLoop.hpp"
 #include "io/ConfigError.hpp"
 #include "io/RunRecord.hpp"
 #include "io/SceneConfig.hpp"
@@ -108,8 +106,7 @@ int cmd_run(const Args& a) {
                         "change):" +
                             what);
     }
-    const auto& t = config.scene.time;
-    const long n_steps = static_cast<long>(std::ceil((t.end - t.start) / t.dt - 1e-9));
+    const long n_steps = dlm::coupler::n_steps(config.scene.time);
     if (control.restart->state.step >= n_steps)
       throw ConfigError(a.restart, "/time/end",
                         "the checkpoint is at step " + std::to_string(control.restart->state.step) +

@@ -62,6 +62,7 @@
 #include <string>
 #include <vector>
 
+#include "coupler/TimeLoop.hpp"
 #include "io/ConfigError.hpp"
 #include "io/SceneConfig.hpp"
 #include "study/Csv.hpp"
@@ -347,8 +348,7 @@ CaseResult run_case(const fs::path& scene_file, const std::string& dlmfd, const 
 
   // 1. outcome
   bool loud_stop = false;
-  const long n_steps =
-      static_cast<long>(std::ceil((scene.time.end - scene.time.start) / scene.time.dt - 1e-9));
+  const long n_steps = dlm::coupler::n_steps(scene.time);
   const Csv steps = read_csv(out / "steps.csv");
   if (child.timed_out) {
     r.outcome = "timeout";
