@@ -157,8 +157,8 @@ int run_scene(const io::SceneConfig& config, const RunControl& control) {
     record.statistics["last_stokes_iterations"] = scene.fluid().statistics().stokes_iterations;
     record.statistics["last_stokes_residual"] = scene.fluid().statistics().stokes_residual;
   }
-  write_run_record(control.dir, config, record);
   if (control.restart) record.statistics["restart_step"] = static_cast<double>(first);
+  write_run_record(control.dir, config, record);
   if (!control.quiet)
     std::cerr << "dlmfd: " << record.steps << " steps in " << record.wall_seconds
               << " s; output in " << control.dir << "\n";

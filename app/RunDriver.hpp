@@ -6,7 +6,8 @@
 /// `output.every` steps (counted from time.start) and at the last step, steps.csv (solver
 /// iterations and the rigidity residual of every step), a checkpoint (checkpoint.h5) at each of
 /// those, show progress (app/Progress.hpp) and catch SIGINT/SIGTERM (study::StopSignals); at
-/// the end run.json records the run.
+/// the end run.json records the run (with `statistics.restart_step`, the step a restarted run
+/// started from).
 /// - Numerical failure (fluid, particles or coupling): exit code 3, a diagnostic, run.json status
 ///   "failed", the outputs so far kept and checkpoint.h5 holding the last good state (the state
 ///   before the failing step).

@@ -556,6 +556,10 @@ TEST(Restart, ContinuesBitForBit) {
   const Result s2 = shell(dump + (b / "checkpoint.h5").string());
   ASSERT_EQ(s1.code, 0) << s1.output;
   EXPECT_EQ(s1.output.substr(s1.output.find('{')), s2.output.substr(s2.output.find('{')));
+  // run.json of the restarted run records the step it started from; a fresh run has none
+  EXPECT_NE(slurp(b / "run.json").find("\"restart_step\": 20.0"), std::string::npos)
+      << slurp(b / "run.json");
+  EXPECT_EQ(slurp(full / "run.json").find("restart_step"), std::string::npos);
   for (const auto& d : {full, a, b}) fs::remove_all(d);
 }
 
