@@ -1,1 +1,4 @@
-dlm_add_tests(NAME io_tests SOURCES test_scene_config.cpp LIBS dlm_io LABELS unit)
+# io unit tests, without the dlmfd executable: the scene reader, checkpoint round trip, the
+# field writer (read back with the HDF5 C API).
+dlm_add_tests(NAME io_tests SOURCES test_scene_config.cpp test_checkpoint.cpp test_field_writer.cpp
+              LIBS dlm_io HDF5::HDF5 LABELS unit)

@@ -1,0 +1,185 @@
+// Unit test of fields.h5 / fields.xdmf without the dlmfd executable: a FieldWriter writes two
+// output steps of a small coupled scene (fluid + one disk); the file is read back with the
+// HDF5 C API (meshes, per-step velocity, pressure and particle meshes with their time and step
+// attributes, the particle table) and the XDMF index is checked against it.
+#include <gtest/gtest.h>
+
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "coupler/Scene.hpp"
+#include "fluid/FluidSolver.hpp"
+#include "io/FieldWriter.hpp"
+#include "io/SceneConfig.hpp"
+#include "particles/ParticleSystem.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScene = R"({"name": "fw", "domain": {"lx": 1, "ly": 1},
+  "time": {"end": 1, "dt": 0.01},
+  "fluid": {"h": 0.0625},
+  "particles": {"mesh_h": 0.0625, "list": [{"x": 0.5, "y": 0.6, "radius": 0.15}]}})";
+
+/// A dataset read back: its shape and values (doubles, or ints as doubles).
+struct Data {
+  std::vector<hsize_t> dims;
+  std::vector<double> values;
+};
+
+Data read(hid_t file, const std::string& path) {
+  Data d;
+  const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  EXPECT_GE(set, 0) << path << " missing";
+  if (set < 0) return d;
+  const hid_t space = H5Dget_space(set);
+  d.dims.resize(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
+  H5Sget_simple_extent_dims(space, d.dims.data(), nullptr);
+  d.values.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  EXPECT_GE(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.values.data()), 0);
+  H5Sclose(space);
+  H5Dclose(set);
+  return d;
+}
+
+template <class T>
+T attribute(hid_t file, const std::string& group, const char* name, hid_t type) {
+  const hid_t g = H5Gopen2(file, group.c_str(), H5P_DEFAULT);
+  const hid_t a = H5Aopen(g, name, H5P_DEFAULT);
+  T v{};
+  EXPECT_GE(H5Aread(a, type, &v), 0) << group << " @" << name;
+  H5Aclose(a);
+  H5Gclose(g);
+  return v;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(FieldWriter, TwoOutputStepsReadBackWithTheHdf5CApiAndTheXdmfIndexesThem) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("dlmfd_field_writer_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto config = dlm::io::parse_scene(kScene, "fw.json");
+  dlm::coupler::Scene scene(config.scene);
+  const auto& fluid = scene.fluid();
+  const auto& bodies = scene.particles();
+
+  dlm::io::FieldWriter writer(dir.string(), scene, {"velocity", "pressure", "particle_meshes"});
+  writer.write(scene);  // step 0
+  const Eigen::VectorXd ux0 = fluid.velocity_x(), uy0 = fluid.velocity_y();
+  const double x0 = bodies.positions()(0, 0), y0 = bodies.positions()(1, 0);
+  scene.step();
+  writer.write(scene);  // step 1
+
+  const int n = fluid.mesh().n_nodes(), nt = fluid.mesh().n_triangles();
+  const int np = fluid.pressure_mesh().n_nodes(), npt = fluid.pressure_mesh().n_triangles();
+  const int nb = bodies.mesh(0).n_nodes(), nbt = bodies.mesh(0).n_triangles();
+  EXPECT_EQ(n, 17 * 17);
+  EXPECT_EQ(np, 9 * 9);
+
+  const hid_t file = H5Fopen((dir / "fields.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const Data nodes = read(file, "/mesh/velocity/nodes");
+  ASSERT_EQ(nodes.dims, (std::vector<hsize_t>{hsize_t(n), 2}));
+  for (int i : {0, n / 2, n - 1}) {
+    EXPECT_EQ(nodes.values[2 * i], fluid.mesh().node_coordinates(i)[0]);
+    EXPECT_EQ(nodes.values[2 * i + 1], fluid.mesh().node_coordinates(i)[1]);
+  }
+  const Data tri = read(file, "/mesh/velocity/triangles");
+  ASSERT_EQ(tri.dims, (std::vector<hsize_t>{hsize_t(nt), 3}));
+  const std::vector<int> connectivity = fluid.mesh().triangle_connectivity();
+  for (std::size_t k = 0; k < connectivity.size(); ++k)
+    ASSERT_EQ(tri.values[k], connectivity[k]) << k;
+  EXPECT_EQ(read(file, "/mesh/pressure/nodes").dims, (std::vector<hsize_t>{hsize_t(np), 2}));
+  EXPECT_EQ(read(file, "/mesh/pressure/triangles").dims, (std::vector<hsize_t>{hsize_t(npt), 3}));
+
+  // Step 0: the initial field; step 1: the fluid's current velocity and pressure.
+  const Data v0 = read(file, "/fields/000000/velocity");
+  ASSERT_EQ(v0.dims, (std::vector<hsize_t>{hsize_t(n), 2}));
+  const Data v1 = read(file, "/fields/000001/velocity");
+  ASSERT_EQ(v1.dims, v0.dims);
+  double moved = 0.0;
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(v0.values[2 * i], ux0[i]);
+    ASSERT_EQ(v0.values[2 * i + 1], uy0[i]);
+    ASSERT_EQ(v1.values[2 * i], fluid.velocity_x()[i]);
+    ASSERT_EQ(v1.values[2 * i + 1], fluid.velocity_y()[i]);
+    moved = std::max(moved, std::abs(v1.values[2 * i + 1]));
+  }
+  EXPECT_GT(moved, 0.0);  // the disk set the fluid moving: step 1 is not a copy of step 0
+  const Data p1 = read(file, "/fields/000001/pressure");
+  ASSERT_EQ(p1.dims, (std::vector<hsize_t>{hsize_t(np)}));
+  for (int i = 0; i < np; ++i) ASSERT_EQ(p1.values[i], fluid.pressure()[i]);
+  EXPECT_EQ((attribute<double>(file, "/fields/000001", "time", H5T_NATIVE_DOUBLE)), scene.time());
+  EXPECT_EQ((attribute<long long>(file, "/fields/000001", "step", H5T_NATIVE_LLONG)), 1);
+  EXPECT_EQ((attribute<double>(file, "/fields/000000", "time", H5T_NATIVE_DOUBLE)), 0.0);
+  const Data body = read(file, "/fields/000001/particle_nodes");
+  ASSERT_EQ(body.dims, (std::vector<hsize_t>{hsize_t(nb), 2}));
+  const Eigen::Matrix2Xd world = scene.body_nodes(0);
+  for (int i = 0; i < nb; ++i) {
+    ASSERT_EQ(body.values[2 * i], world(0, i));
+    ASSERT_EQ(body.values[2 * i + 1], world(1, i));
+  }
+  EXPECT_EQ(read(file, "/fields/000001/particle_triangles").dims,
+            (std::vector<hsize_t>{hsize_t(nbt), 3}));
+  EXPECT_LT(H5Lexists(file, "/fields/000001/conformation", H5P_DEFAULT), 1);  // not asked for
+
+  // The particle table: one row per body per output, t,id,x,y,theta,u,v,omega.
+  const Data table = read(file, "/particles/table");
+  ASSERT_EQ(table.dims, (std::vector<hsize_t>{2, 8}));
+  EXPECT_EQ(table.values[0], 0.0);
+  EXPECT_EQ(table.values[1], 0.0);
+  EXPECT_EQ(table.values[2], x0);
+  EXPECT_EQ(table.values[3], y0);
+  EXPECT_EQ(table.values[8], scene.time());
+  EXPECT_EQ(table.values[10], bodies.positions()(0, 0));
+  EXPECT_EQ(table.values[11], bodies.positions()(1, 0));
+  EXPECT_EQ(table.values[14], bodies.velocities()(1, 0));
+  H5Fclose(file);
+
+  // fields.xdmf: a temporal collection of the two steps; every HDF5 path it names exists.
+  std::ifstream in(dir / "fields.xdmf");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string xdmf = ss.str();
+  EXPECT_EQ(xdmf.rfind("<?xml", 0), 0u);
+  EXPECT_NE(xdmf.find("CollectionType=\"Temporal\""), std::string::npos);
+  EXPECT_NE(xdmf.find("</Xdmf>"), std::string::npos);
+  EXPECT_EQ(count(xdmf, "<Time Value="), 2u);
+  EXPECT_NE(xdmf.find("<Time Value=\"0\"/>"), std::string::npos);
+  std::ostringstream t1;
+  t1.precision(17);
+  t1 << "<Time Value=\"" << scene.time() << "\"/>";
+  EXPECT_NE(xdmf.find(t1.str()), std::string::npos) << t1.str();
+  EXPECT_EQ(count(xdmf, "NumberOfElements=\"" + std::to_string(nt) + "\""), 2u);
+  EXPECT_EQ(count(xdmf, "NumberOfElements=\"" + std::to_string(npt) + "\""), 2u);
+  EXPECT_EQ(count(xdmf, "NumberOfElements=\"" + std::to_string(nbt) + "\""), 2u);
+  EXPECT_EQ(count(xdmf, "fields.h5:/fields/000001/velocity<"), 1u);
+  EXPECT_EQ(count(xdmf, "fields.h5:/fields/000001/pressure<"), 1u);
+  EXPECT_EQ(count(xdmf, "fields.h5:/fields/000000/particle_nodes<"), 1u);
+  const hid_t again = H5Fopen((dir / "fields.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  std::size_t refs = 0;
+  for (auto at = xdmf.find("fields.h5:"); at != std::string::npos;
+       at = xdmf.find("fields.h5:", at + 1), ++refs) {
+    const std::string path = xdmf.substr(at + 10, xdmf.find('<', at) - at - 10);
+    EXPECT_GT(H5Lexists(again, path.c_str(), H5P_DEFAULT), 0) << path;
+  }
+  H5Fclose(again);
+  EXPECT_EQ(refs, 2u * (2 + 1 + 2 + 1 + 2));  // per step: velocity grid, pressure grid, bodies
+  EXPECT_FALSE(fs::exists(dir / "fields.xdmf.tmp"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
