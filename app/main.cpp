@@ -1,8 +1,12 @@
 /// \file main.cpp
-/// The `dlmfd` command line: run, check, keys, study. Exit codes (DESIGN.md section 3): 0 done,
-/// 2 bad input (nothing written), 3 numerical failure (last good state saved), 1 anything else.
+/// The `dlmfd` command line (CLI11): run, check, keys, study, with `dlmfd --help`,
+/// `dlmfd COMMAND --help` and `dlmfd --version`. Exit codes (DESIGN.md section 3): 0 done,
+/// 2 bad input or bad usage (the message names the option; nothing written), 3 numerical
+/// failure (last good state saved), 1 anything else.
 
 #include <unistd.h>
+
+#include <CLI/CLI.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -22,19 +26,7 @@ namespace {
 
 using dlm::io::ConfigError;
 
-constexpr const char* kUsage =
-    "usage:\n"
-    "  dlmfd run   SCENE.json [--out DIR] [--force] [--quiet] [--set key.path=value]...\n"
-    "              [--restart DIR/checkpoint.h5]   continue a run exactly\n"
-    "  dlmfd check SCENE.json [--set key.path=value]...   validate, print the resolved scene\n"
-    "                                                     and (stderr) what a run builds\n"
-    "  dlmfd keys                                         print the scene key reference\n"
-    "  dlmfd study STUDY.json [--out DIR] [--jobs N] [--force] [--quiet]   error-vs-run-time\n"
-    "              ladder (dlmfd study --keys: the STUDY.json key reference)\n"
-    "  dlmfd --version | --help\n";
-
-struct Args {
-  std::string command;
+struct SceneArgs {
   std::string scene;
   std::string out;
   std::string restart;
@@ -43,40 +35,47 @@ struct Args {
   std::vector<std::string> overrides;
 };
 
-Args parse_args(int argc, char** argv) {
-  Args a;
-  if (argc < 2) throw ConfigError("command line", "", std::string("no command given\n") + kUsage);
-  a.command = argv[1];
-  for (int i = 2; i < argc; ++i) {
-    const std::string s = argv[i];
-    auto value = [&](const char* flag) {
-      if (i + 1 >= argc) throw ConfigError("command line", flag, "needs a value");
-      return std::string(argv[++i]);
-    };
-    if (s == "--out") {
-      a.out = value("--out");
-    } else if (s == "--set") {
-      a.overrides.push_back(value("--set"));
-    } else if (s.rfind("--set=", 0) == 0) {
-      a.overrides.push_back(s.substr(6));
-    } else if (s == "--restart") {
-      a.restart = value("--restart");
-    } else if (s == "--quiet") {
-      a.quiet = true;
-    } else if (s == "--force") {
-      a.force = true;
-    } else if (!s.empty() && s[0] == '-') {
-      throw ConfigError("command line", s, std::string("unknown option\n") + kUsage);
-    } else if (a.scene.empty()) {
-      a.scene = s;
-    } else {
-      throw ConfigError("command line", s, "only one scene file may be given");
-    }
-  }
-  return a;
+/// The arguments of `run`: SCENE, --out, --force, --quiet, --restart and `--set key.path=value`
+/// (repeatable; `--set=key.path=value` too: CLI11 splits at the first '='; one value per
+/// occurrence, so a scene file after it is not taken as a second value). `check` takes the same
+/// command line, so that a script can check what it is about to run, and ignores all but SCENE
+/// and --set (`run_only` false: those options are hidden from its --help).
+void add_scene_options(CLI::App& command, SceneArgs& a, bool run_only) {
+  const std::string group = run_only ? "Options" : "";  // "": hidden
+  command.add_option("SCENE", a.scene, "scene file (JSON)")->required();
+  command.add_option("--out", a.out, "output folder (default: output.dir, else runs/<name>)")
+      ->type_name("DIR")
+      ->group(group);
+  command.add_flag("--force", a.force, "overwrite a previous run in the output folder")
+      ->group(group);
+  command.add_flag("--quiet", a.quiet, "no progress lines")->group(group);
+  command
+      .add_option("--restart", a.restart,
+                  "continue exactly from a checkpoint (only time.end and output may differ)")
+      ->type_name("DIR/checkpoint.h5")
+      ->group(group);
+  command
+      .add_option("--set", a.overrides,
+                  "override a scene key, e.g. fluid.h=0.02 or particles.list.0.x=0.5 (the value "
+                  "is JSON, else a string); repeatable")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  command.allow_extras();
 }
 
-int cmd_check(const Args& a) {
+/// Whatever CLI11 left over (extras are allowed so that the messages keep dlmfd's form): the
+/// first one is an unknown option or a second positional argument.
+void refuse_extras(const CLI::App& command, const std::string& what) {
+  const auto extra = command.remaining();
+  if (extra.empty()) return;
+  const std::string& s = extra.front();
+  if (!s.empty() && s[0] == '-')
+    throw ConfigError("command line", s,
+                      "unknown option (dlmfd " + command.get_name() + " --help lists them)");
+  throw ConfigError("command line", s, "only one " + what + " may be given");
+}
+
+int cmd_check(const SceneArgs& a) {
   const auto config = dlm::io::load_scene(a.scene, a.overrides);
   for (const auto& w : config.warnings) std::cerr << "warning: " << w << "\n";
   std::cout << config.resolved_json << "\n";
@@ -86,7 +85,7 @@ int cmd_check(const Args& a) {
   return 0;
 }
 
-int cmd_run(const Args& a) {
+int cmd_run(const SceneArgs& a) {
   namespace fs = std::filesystem;
   const auto config = dlm::io::load_scene(a.scene, a.overrides);
   for (const auto& w : config.warnings) std::cerr << "warning: " << w << "\n";
@@ -131,6 +130,103 @@ int cmd_run(const Args& a) {
   return dlm::app::run_scene(config, control);
 }
 
+/// Parses the command line and runs the command. Usage errors CLI11 finds are printed here
+/// ("error: command line: <option>: <rule>", exit code 2); ours throw ConfigError.
+int dlmfd(int argc, char** argv) {
+  CLI::App app(
+      "dlmfd: rigid particles in viscous and viscoelastic fluids by the distributed-"
+      "Lagrange-multiplier / fictitious-domain method (README.md)",
+      "dlmfd");
+  app.set_version_flag("--version", "dlmfd " + dlm::io::version_string());
+  app.allow_extras();
+  app.footer(
+      "Exit codes: 0 done; 2 bad input or usage (nothing written); 3 numerical failure (the "
+      "last good state is saved); 1 anything else.");
+
+  SceneArgs run_args;
+  CLI::App* run = app.add_subcommand("run", "run a scene: writes runs/<name>/ (or --out DIR)");
+  add_scene_options(*run, run_args, true);
+
+  SceneArgs check_args;
+  CLI::App* check = app.add_subcommand(
+      "check", "validate a scene; print the resolved scene and (stderr) what a run builds");
+  add_scene_options(*check, check_args, false);
+
+  CLI::App* keys = app.add_subcommand("keys", "print the scene key reference (Markdown)");
+  keys->allow_extras();
+
+  dlm::study::StudyArgs study_args;
+  CLI::App* study = app.add_subcommand(
+      "study", "error-vs-run-time ladder of one scene (STUDY.json; docs/studies.md)");
+  study->add_option("STUDY", study_args.file, "study file (JSON)");
+  study->add_option("--out", study_args.out, "output folder (default: studies/<study name>)")
+      ->type_name("DIR");
+  study
+      ->add_option("-j,--jobs", study_args.jobs,
+                   "runs at a time, 1 to 4096 (default: CPUs / the study's threads per run)")
+      ->type_name("N")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            std::size_t used = 0;
+            int n = 0;
+            try {
+              n = std::stoi(v, &used);
+            } catch (const std::exception&) {
+              used = 0;
+            }
+            if (used != v.size() || n < 1 || n > 4096)
+              return "must be an integer in [1, 4096], got '" + v + "'";
+            return "";
+          },
+          ""));  // no description: the type shows as N
+  study->add_flag("--force", study_args.force, "run again where a completed identical run exists");
+  study->add_flag("--quiet", study_args.quiet, "no progress lines");
+  study->add_flag("--keys", study_args.keys, "print the STUDY.json key reference (Markdown)");
+  study->allow_extras();
+
+  // CLI11 would take what follows "--" as positional arguments (and drop extra ones); dlmfd
+  // never did.
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--")
+      throw ConfigError("command line", "--", "unknown option (dlmfd --help lists them)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+      return app.exit(e);  // --help (of the command given), --version: stdout, exit code 0
+    const auto given = app.get_subcommands();
+    std::cerr << "error: command line: " << e.what() << " (dlmfd "
+              << (given.empty() ? "" : given.front()->get_name() + " ") << "--help)\n";
+    return 2;
+  }
+
+  if (run->parsed()) {
+    refuse_extras(*run, "scene file");
+    return cmd_run(run_args);
+  }
+  if (check->parsed()) {
+    refuse_extras(*check, "scene file");
+    return cmd_check(check_args);
+  }
+  if (keys->parsed()) {
+    refuse_extras(*keys, "command");
+    std::cout << dlm::io::config_reference_markdown();
+    return 0;
+  }
+  if (study->parsed()) {
+    refuse_extras(*study, "study file");
+    return dlm::study::study_command(study_args);
+  }
+  const auto extra = app.remaining();
+  if (extra.empty())
+    throw ConfigError("command line", "dlmfd",
+                      "no command given (run, check, keys, study; --help)");
+  if (!extra.front().empty() && extra.front()[0] == '-')
+    throw ConfigError("command line", extra.front(), "unknown option (dlmfd --help lists them)");
+  throw ConfigError("command line", extra.front(),
+                    "unknown command; the commands are run, check, keys and study (dlmfd --help)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -142,25 +238,7 @@ int main(int argc, char** argv) {
     execv("/proc/self/exe", argv);  // returns only on failure: then run with the default
   }
   try {
-    if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (argc >= 2 && std::string(argv[1]) == "--version") {
-      std::cout << "dlmfd " << dlm::io::version_string() << "\n";
-      return 0;
-    }
-    if (argc >= 2 && std::string(argv[1]) == "study")  // study/Study.hpp
-      return dlm::study::study_command(std::vector<std::string>(argv + 2, argv + argc));
-    const Args a = parse_args(argc, argv);
-    if (a.command == "keys") {
-      std::cout << dlm::io::config_reference_markdown();
-      return 0;
-    }
-    if (a.command != "run" && a.command != "check")
-      throw ConfigError("command line", a.command, std::string("unknown command\n") + kUsage);
-    if (a.scene.empty()) throw ConfigError("command line", a.command, "needs a scene file");
-    return a.command == "check" ? cmd_check(a) : cmd_run(a);
+    return dlmfd(argc, argv);
   } catch (const ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

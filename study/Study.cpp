@@ -28,60 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kStudyUsage =
-    "usage: dlmfd study STUDY.json [--out DIR] [--jobs N] [--force] [--quiet]\n"
-    "       dlmfd study --keys     print the STUDY.json key reference\n";
-
-struct StudyArgs {
-  std::string file;
-  std::string out;
-  int jobs = 0;  // 0: CPUs / threads per run
-  bool force = false;
-  bool quiet = false;
-  bool keys = false;
-};
-
-StudyArgs parse_study_args(const std::vector<std::string>& args) {
-  StudyArgs a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& s = args[i];
-    auto value = [&](const char* flag) {
-      if (i + 1 >= args.size()) throw ConfigError("command line", flag, "needs a value");
-      return args[++i];
-    };
-    if (s == "--out") {
-      a.out = value("--out");
-    } else if (s == "--jobs" || s == "-j") {
-      const std::string v = value("--jobs");
-      std::size_t used = 0;
-      int n = 0;
-      try {
-        n = std::stoi(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || n < 1 || n > 4096)
-        throw ConfigError("command line", "--jobs",
-                          "must be an integer in [1, 4096], got '" + v + "'");
-      a.jobs = n;
-    } else if (s == "--force") {
-      a.force = true;
-    } else if (s == "--quiet") {
-      a.quiet = true;
-    } else if (s == "--keys") {
-      a.keys = true;
-    } else if (!s.empty() && s[0] == '-') {
-      throw ConfigError("command line", s, std::string("unknown option\n") + kStudyUsage);
-    } else if (a.file.empty()) {
-      a.file = s;
-    } else {
-      throw ConfigError("command line", s, "only one study file may be given");
-    }
-  }
-  if (!a.keys && a.file.empty()) throw ConfigError("command line", "study", "needs a study file");
-  return a;
-}
-
 fs::path executable_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -137,8 +83,8 @@ std::string plot(const std::string& script, const std::string& dir) {
 
 }  // namespace
 
-int study_command(const std::vector<std::string>& argv) {
-  const StudyArgs a = parse_study_args(argv);
+int study_command(const StudyArgs& a) {
+  if (!a.keys && a.file.empty()) throw ConfigError("command line", "study", "needs a study file");
   if (a.keys) {
     std::cout << study_reference_markdown();
     return 0;

@@ -15,12 +15,20 @@
 /// a failed run is a result, not a fatal error); 1 when stopped by a signal or on an I/O error.
 
 #include <string>
-#include <vector>
 
 namespace dlm::study {
 
-/// Runs the `study` command with its arguments (after the word `study`); returns the exit code.
-/// Throws ConfigError on bad arguments or bad input.
-int study_command(const std::vector<std::string>& args);
+/// The arguments of `dlmfd study` (parsed by the command line, app/main.cpp).
+struct StudyArgs {
+  std::string file;    ///< STUDY.json (not needed with `keys`)
+  std::string out;     ///< output folder; empty: studies/<study name>
+  int jobs = 0;        ///< runs at a time; 0: CPUs / threads per run
+  bool force = false;  ///< run again even where a completed identical run exists
+  bool quiet = false;  ///< no progress lines
+  bool keys = false;   ///< print the STUDY.json key reference instead
+};
+
+/// Runs the `study` command; returns the exit code. Throws io::ConfigError on bad input.
+int study_command(const StudyArgs& args);
 
 }  // namespace dlm::study
