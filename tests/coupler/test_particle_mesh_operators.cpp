@@ -39,7 +39,9 @@ TEST(ParticleMeshOperators, BoundaryMassMatrixIntegratesOverThePerimeter) {
   for (int i = 0; i < mesh.n_nodes(); ++i) {
     const bool on_rim = mesh.nodes.col(i).norm() > r_max * (1 - 1e-9);
     n_boundary += on_rim;
-    if (!on_rim) EXPECT_EQ(s.col(i).norm(), 0.0) << "interior node " << i;
+    if (!on_rim) {
+      EXPECT_EQ(s.col(i).norm(), 0.0) << "interior node " << i;
+    }
   }
   perimeter = 2 * n_boundary * r_max * std::sin(std::numbers::pi / n_boundary);  // regular polygon
   EXPECT_NEAR(one.dot(s * one), perimeter, 1e-14);
