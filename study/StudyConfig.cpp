@@ -1,4 +1,4 @@
-#include "io/StudyConfig.hpp"
+#include "study/StudyConfig.hpp"
 
 #include "particles/MakeShape.hpp"
 
@@ -13,7 +13,18 @@
 #include "io/JsonReader.hpp"
 #include "io/SceneConfig.hpp"
 
-namespace dlm::io {
+namespace dlm::study {
+
+using io::Choice;
+using io::ConfigError;
+using io::format_number;
+using io::Json;
+using io::JsonReader;
+using io::load_scene;
+using io::parse_json_object;
+using io::Range;
+using io::ReadContext;
+using io::SceneConfig;
 
 namespace {
 
@@ -481,4 +492,4 @@ std::string study_reference_markdown() {
   return md;
 }
 
-}  // namespace dlm::io
+}  // namespace dlm::study

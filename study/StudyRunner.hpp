@@ -14,9 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "io/StudyConfig.hpp"
+#include "study/Process.hpp"
+#include "study/StudyConfig.hpp"
 
-namespace dlm::io {
+namespace dlm::study {
 
 /// What became of one run.
 struct RunOutcome {
@@ -44,7 +45,7 @@ class StudyRunner {
 
  private:
   bool reusable(std::size_t i, RunOutcome& outcome) const;
-  void finish(std::size_t i, int wait_status, double wall, long max_rss_kib, RunOutcome& o) const;
+  void finish(std::size_t i, const ChildExit& exit, RunOutcome& o) const;
 
   const StudyConfig& study_;
   std::string dir_;
@@ -53,7 +54,4 @@ class StudyRunner {
   bool interrupted_ = false;
 };
 
-/// Number of CPUs this process may run on (sched_getaffinity; at least 1).
-int available_cpus();
-
-}  // namespace dlm::io
+}  // namespace dlm::study

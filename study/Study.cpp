@@ -1,10 +1,7 @@
-#include "io/Study.hpp"
+#include "study/Study.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,69 +11,22 @@
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
 #include "io/RunRecord.hpp"
-#include "io/StudyConfig.hpp"
-#include "io/StudyReport.hpp"
-#include "io/StudyRunner.hpp"
+#include "study/Process.hpp"
+#include "study/StudyConfig.hpp"
+#include "study/StudyReport.hpp"
+#include "study/StudyRunner.hpp"
 
-namespace dlm::io {
+namespace dlm::study {
+
+using io::ConfigError;
+using io::Json;
+using io::utc_now;
+using io::version_string;
+using io::write_file_atomically;
 
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr const char* kStudyUsage =
-    "usage: dlmfd study STUDY.json [--out DIR] [--jobs N] [--force] [--quiet]\n"
-    "       dlmfd study --keys     print the STUDY.json key reference\n";
-
-struct StudyArgs {
-  std::string file;
-  std::string out;
-  int jobs = 0;  // 0: CPUs / threads per run
-  bool force = false;
-  bool quiet = false;
-  bool keys = false;
-};
-
-StudyArgs parse_study_args(const std::vector<std::string>& args) {
-  StudyArgs a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& s = args[i];
-    auto value = [&](const char* flag) {
-      if (i + 1 >= args.size()) throw ConfigError("command line", flag, "needs a value");
-      return args[++i];
-    };
-    if (s == "--out") {
-      a.out = value("--out");
-    } else if (s == "--jobs" || s == "-j") {
-      const std::string v = value("--jobs");
-      std::size_t used = 0;
-      int n = 0;
-      try {
-        n = std::stoi(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || n < 1 || n > 4096)
-        throw ConfigError("command line", "--jobs",
-                          "must be an integer in [1, 4096], got '" + v + "'");
-      a.jobs = n;
-    } else if (s == "--force") {
-      a.force = true;
-    } else if (s == "--quiet") {
-      a.quiet = true;
-    } else if (s == "--keys") {
-      a.keys = true;
-    } else if (!s.empty() && s[0] == '-') {
-      throw ConfigError("command line", s, std::string("unknown option\n") + kStudyUsage);
-    } else if (a.file.empty()) {
-      a.file = s;
-    } else {
-      throw ConfigError("command line", s, "only one study file may be given");
-    }
-  }
-  if (!a.keys && a.file.empty()) throw ConfigError("command line", "study", "needs a study file");
-  return a;
-}
 
 fs::path executable_dir() {
   std::error_code ec;
@@ -112,41 +62,29 @@ std::string plot(const std::string& script, const std::string& dir) {
   else
     python = "python3";
   const std::string log = (fs::path(dir) / "plot.log").string();
-  std::vector<std::string> args = {python, script, dir};
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return "cannot write " + log;
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fd);
-    return "fork failed";
+  ChildSpec spec;
+  spec.argv = {python, script, dir};
+  spec.search_path = true;
+  spec.stdout_file = spec.stderr_file = log;
+  ChildExit exit;
+  try {
+    exit = wait_child(spawn(spec));
+  } catch (const std::exception& e) {
+    return e.what();
   }
-  if (pid == 0) {
-    dup2(fd, 1);
-    dup2(fd, 2);
-    execvp(argv[0], argv.data());
-    _exit(127);
-  }
-  close(fd);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  if (exit.exit_code == 0) return "";
   std::ifstream in(log);
   std::string line, last;
   while (std::getline(in, line))
     if (!line.empty()) last = line;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127 && last.empty())
-    return "cannot run " + python;
+  if (exit.exit_code == 127 && last.empty()) return "cannot run " + python;
   return python + " " + script + ": " + (last.empty() ? "failed" : last) + " (see " + log + ")";
 }
 
 }  // namespace
 
-int study_command(const std::vector<std::string>& argv) {
-  const StudyArgs a = parse_study_args(argv);
+int study_command(const StudyArgs& a) {
+  if (!a.keys && a.file.empty()) throw ConfigError("command line", "study", "needs a study file");
   if (a.keys) {
     std::cout << study_reference_markdown();
     return 0;
@@ -194,4 +132,4 @@ int study_command(const std::vector<std::string>& argv) {
   return runner.interrupted() ? 1 : 0;
 }
 
-}  // namespace dlm::io
+}  // namespace dlm::study
