@@ -81,7 +81,7 @@ int cmd_check(const SceneArgs& a) {
   std::cout << config.resolved_json << "\n";
   // What a run of this scene would build and store (stderr: stdout stays the scene JSON).
   std::cerr << "a run builds:\n";
-  for (const auto& m : dlm::coupler::Scene::plan(config.scene)) std::cerr << "  " << m << "\n";
+  for (const auto& m : dlm::coupler::plan_scene(config.scene)) std::cerr << "  " << m << "\n";
   return 0;
 }
 

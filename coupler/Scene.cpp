@@ -52,96 +52,7 @@ Eigen::Matrix2d rotation(double theta) {
 
 }  // namespace
 
-double archimedes_number(const SceneOptions& o, int k) {
-  const fluid::FluidOptions& f = *o.fluid;
-  const particles::ParticleSpec& b = o.particles->bodies.at(static_cast<std::size_t>(k));
-  const double d = 2.0 * std::sqrt(particles::make_shape(b)->area() / std::numbers::pi);
-  const double g = std::hypot(f.gravity[0], f.gravity[1]);
-  return std::abs(b.density - f.density) * f.density * g * d * d * d / (f.viscosity * f.viscosity);
-}
-
-std::vector<double> traction_shares(const SceneOptions& o) {
-  const std::string& c = o.rigidity.coupling;
-  if (c != "auto" && c != "traction" && c != "split")
-    throw std::invalid_argument("unknown rigidity coupling '" + c +
-                                "'; valid: auto, traction, split");
-  std::vector<double> s;
-  if (!o.fluid || !o.particles) return s;
-  for (int k = 0; k < static_cast<int>(o.particles->bodies.size()); ++k) {
-    if (c == "auto") {
-      const double r = archimedes_number(o, k) / kArchimedesForTraction;
-      const double share = 1.0 / (1.0 + r * r);
-      s.push_back(share < kNegligibleTractionShare ? 0.0 : share);
-    } else {
-      s.push_back(c == "traction" ? 1.0 : 0.0);
-    }
-  }
-  return s;
-}
-
-std::string describe_coupling(const SceneOptions& o) {
-  const std::vector<double> s = traction_shares(o);
-  if (s.empty()) return o.rigidity.coupling + " coupling";
-  const auto [lo, hi] = std::minmax_element(s.begin(), s.end());
-  std::string line = o.rigidity.coupling + " coupling, traction share " + fmt(*lo) +
-                     (*hi > *lo ? " to " + fmt(*hi) : "");
-  if (o.rigidity.coupling == "auto") {
-    double ar_lo = archimedes_number(o, 0), ar_hi = ar_lo;
-    for (int k = 1; k < static_cast<int>(s.size()); ++k) {
-      ar_lo = std::min(ar_lo, archimedes_number(o, k));
-      ar_hi = std::max(ar_hi, archimedes_number(o, k));
-    }
-    line += " (Archimedes number " + fmt(ar_lo) + (ar_hi > ar_lo ? " to " + fmt(ar_hi) : "") +
-            "; 1 / (1 + (Ar / " + fmt(kArchimedesForTraction) + ")^2): 1 creeping, 0 inertial)";
-  }
-  return line;
-}
-
-std::vector<std::string> Scene::plan(const SceneOptions& o) {
-  std::vector<std::string> m;
-  std::vector<std::string> left_out;
-  if (o.particles) {
-    m.push_back("particles: " + std::to_string(o.particles->bodies.size()) +
-                " bodies, mesh h_p = " + fmt(o.particles->mesh_h));
-  } else {
-    left_out.push_back("particles, collisions, rigidity step (no bodies)");
-  }
-  if (o.fluid) {
-    const fluid::FluidOptions& f = *o.fluid;
-    const long nx = std::lround(f.lx / f.h), ny = std::lround(f.ly / f.h);
-    const auto& rheology = fluid::rheology_registry().at(f.rheology.name).info;
-    m.push_back("fluid: " + f.rheology.name + ", advection " + f.advection + ", " +
-                std::to_string(nx) + " x " + std::to_string(ny) + " cells of h = " + fmt(f.h) +
-                ", pressure mesh 2h");
-    const bool polymer = !rheology.field.empty();
-    m.push_back(std::string("fluid fields: velocity (2 per node), pressure (2h mesh)") +
-                (polymer ? ", " + rheology.field_label + " (" +
-                               std::to_string(rheology.field_components) + " per node)"
-                         : ""));
-    if (polymer && o.particles)
-      m.push_back("polymer stress: zero inside the bodies (solid indicator per step)");
-    if (!polymer)
-      left_out.push_back("polymer stress and conformation field (" + f.rheology.name + ")");
-  } else if (o.particles) {
-    left_out.push_back("fluid, projection, rigidity step (dry particles)");
-  }
-  if (o.particles) {
-    const auto& collision = o.particles->collision.name;
-    const bool forces = particles::collision_registry().at(collision).info.has_forces;
-    const bool several = o.particles->bodies.size() > 1;
-    m.push_back("collision: " + collision +
-                (forces ? (several ? " (cell-list neighbour search and walls)"
-                                   : " (one body: walls only, no neighbour search)")
-                        : " (no forces)"));
-    m.push_back("integrator: " + o.particles->integrator.model.name +
-                (o.fluid ? "" : " (dry: gravity applied by the integrator)"));
-    if (o.fluid) m.push_back("rigidity: " + o.rigidity.solver + ", " + describe_coupling(o));
-  }
-  for (const auto& l : left_out) m.push_back("not built: " + l);
-  return m;
-}
-
-Scene::Scene(const SceneOptions& o) : options_(o), time_(o.time.start), modules_(plan(o)) {
+Scene::Scene(const SceneOptions& o) : options_(o), time_(o.time.start), modules_(plan_scene(o)) {
   if (!o.fluid && !o.particles) throw std::invalid_argument("a scene needs a fluid or particles");
   if (o.particles) particles_ = std::make_unique<particles::ParticleSystem>(*o.particles);
   if (o.fluid) fluid_ = std::make_unique<fluid::FluidSolver>(*o.fluid, o.time.dt);
@@ -161,64 +72,12 @@ Scene::Scene(const SceneOptions& o) : options_(o), time_(o.time.start), modules_
     u_prev_ = particles_->velocities();
     omega_prev_ = particles_->angular_velocities();
     impose_initial_rigid_motion();
-    // Energy guard reference: E^0 plus the kinetic energy of the box moving at the fastest wall
-    // speed (what wall-driven flow can reach), plus a floor of 1e-12 of the hydrostatic scale
-    // rho_f |g| ly |Omega| (so that round-off of a scene at rest does not trip it).
-    const fluid::FluidOptions& f = *o.fluid;
-    double wall = 0.0;
-    for (const auto& w : f.walls) wall = std::max(wall, std::hypot(w.u, w.v));
-    const double area = f.lx * f.ly;
-    const double rho_max = std::max(f.density, particles_->densities().maxCoeff());
-    energy_reference_ = mechanical_energy() + 0.5 * rho_max * wall * wall * area +
-                        1e-12 * f.density * std::hypot(f.gravity[0], f.gravity[1]) * f.ly * area;
+    energy_guard_ = EnergyGuard(o, mechanical_energy(), particles_->densities().maxCoeff());
   }
 }
 
 double Scene::mechanical_energy() const {
-  // Kinetic: rho_f/2 int_Omega |u|^2 (lumped mass; the fluid fills the bodies) plus the bodies'
-  // excess (rho_s - rho_f)/2 int_P |U + omega x r|^2 = (1 - rho_f/rho_s)(M|U|^2 + I omega^2)/2.
-  const double rho_f = options_.fluid->density;
-  const auto& ux = fluid_->velocity_x();
-  const auto& uy = fluid_->velocity_y();
-  double e = 0.5 * rho_f *
-             (fluid_->lumped_mass().array() * (ux.array().square() + uy.array().square())).sum();
-  const Eigen::Vector2d g(options_.fluid->gravity[0], options_.fluid->gravity[1]);
-  const double lx = options_.fluid->lx, ly = options_.fluid->ly;
-  for (int k = 0; k < particles_->n_bodies(); ++k) {
-    const double rho_s = particles_->densities()[k];
-    const double m = particles_->masses()[k];
-    const double excess = 1.0 - rho_f / rho_s;
-    e += 0.5 * excess *
-         (m * particles_->velocities().col(k).squaredNorm() +
-          particles_->inertias()[k] * particles_->angular_velocities()[k] *
-              particles_->angular_velocities()[k]);
-    // Buoyant potential (rho_s - rho_f) V g.(c - x) >= 0, c the box corner of least potential.
-    const Eigen::Vector2d x = particles_->positions().col(k);
-    double p = 0.0;
-    for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(lx, 0),
-                                     Eigen::Vector2d(0, ly), Eigen::Vector2d(lx, ly)})
-      p = std::max(p, excess * m * g.dot(c - x));
-    e += p;
-  }
-  return e;
-}
-
-void Scene::check_energy() const {
-  const double growth = options_.particles->integrator.max_energy_growth;
-  if (growth < 0.0) return;
-  const double e = mechanical_energy();
-  if (!(e <= (1.0 + growth) * energy_reference_)) {
-    std::ostringstream msg;
-    msg << "energy guard at t = " << time_ << " s (step " << step_
-        << "): the mechanical energy (fluid and body kinetic + buoyant potential) is " << e
-        << " erg/cm, more than (1 + particles.integrator.max_energy_growth = " << growth << ") x "
-        << energy_reference_
-        << " erg/cm (initial energy + wall-driven scale); the usual causes are a stiff contact "
-           "for the collision sub-steps (raise particles.integrator.substeps or use cvode), "
-           "bodies started within the collision range, or an unstable coupling (bodies much "
-           "lighter than the fluid)";
-    throw CouplingFailure(msg.str());
-  }
+  return coupler::mechanical_energy(options_, *fluid_, *particles_);
 }
 
 Scene::~Scene() = default;
@@ -236,7 +95,7 @@ SceneState Scene::state() const {
     s.u_prev = u_prev_;
     s.omega_prev = omega_prev_;
     s.first_step = first_step_;
-    s.energy_reference = energy_reference_;
+    s.energy_reference = energy_guard_.reference();
   }
   if (dry_) {
     const auto d = dry_->state();
@@ -260,7 +119,7 @@ void Scene::set_state(const SceneState& s) {
     u_prev_ = s.u_prev.cols() == n ? s.u_prev : s.u;
     omega_prev_ = s.omega_prev.size() == n ? s.omega_prev : s.omega;
     first_step_ = s.first_step;
-    if (fluid_) energy_reference_ = s.energy_reference;
+    if (fluid_) energy_guard_.set_reference(s.energy_reference);
   }
   if (fluid_) fluid_->set_state(s.fluid);
   if (dry_) dry_->set_state({s.dry_time, s.dry_step, s.dry_initial_energy});
@@ -358,7 +217,7 @@ void Scene::step() {
   }
   ++step_;
   time_ = t_next;
-  if (particles_ && fluid_) check_energy();
+  if (particles_ && fluid_) energy_guard_.check(mechanical_energy(), time_, step_);
 }
 
 void Scene::recover_particle_velocity() {

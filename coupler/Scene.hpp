@@ -46,8 +46,10 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
+#include "coupler/EnergyGuard.hpp"
 #include "coupler/RigiditySolver.hpp"
 #include "coupler/SceneOptions.hpp"
+#include "coupler/ScenePlan.hpp"
 #include "fluid/FluidState.hpp"
 
 namespace dlm::fluid {
@@ -84,20 +86,6 @@ struct SubstepTime {
   long calls = 0;
 };
 
-/// Archimedes number |rho_s - rho_f| rho_f |g| d^3 / eta^2 of body `body` of a scene with fluid
-/// and particles (d = 2 sqrt(area / pi)): the buoyant weight over the viscous force scale.
-double archimedes_number(const SceneOptions& options, int body);
-/// Ar_c of the auto coupling (measured crossover, docs/validation.md).
-inline constexpr double kArchimedesForTraction = 200.0;
-/// Auto shares below this are 0 (Ar > 31.6 Ar_c = 6.3e3): no traction is spread
-/// for bodies that settle inertially, whose step is then the seed's exactly.
-inline constexpr double kNegligibleTractionShare = 1e-3;
-/// Each body's traction share s (above) for the scene's rigidity.coupling; empty without a
-/// fluid or bodies. Throws std::invalid_argument for an unknown coupling name.
-std::vector<double> traction_shares(const SceneOptions& options);
-/// One line on the coupling for `dlmfd check` and run.json: the shares and why.
-std::string describe_coupling(const SceneOptions& options);
-
 class Scene {
  public:
   /// Builds the modules `options` needs. Throws std::invalid_argument for inconsistent options.
@@ -116,10 +104,8 @@ class Scene {
   const SceneOptions& options() const { return options_; }
 
   /// What this scene built, one line per module (e.g. "rigidity: direct"), then the fields it
-  /// stores and "not built: ..." lines for what it leaves out (plan(options)).
+  /// stores and "not built: ..." lines for what it leaves out (plan_scene(options)).
   const std::vector<std::string>& modules() const { return modules_; }
-  /// The same lines from the options alone, without building anything (`dlmfd check`).
-  static std::vector<std::string> plan(const SceneOptions& options);
   /// Wall time per sub-step so far, by sub-step name.
   const std::map<std::string, SubstepTime>& timers() const { return timers_; }
   /// Largest relative rigidity residual (RigidityResult::residual) over all steps, and the
@@ -164,9 +150,6 @@ class Scene {
   void impose_initial_rigid_motion();
   /// Fluid + body kinetic energy and the bodies' buoyant potential, erg per cm of depth.
   double mechanical_energy() const;
-  /// Throws CouplingFailure when mechanical_energy() exceeds (1 + max_energy_growth) times
-  /// energy_reference_.
-  void check_energy() const;
   void update_solid_fraction();
   /// Calls fn(node id, position relative to the centre) for each interior fluid node inside
   /// body k (signed distance < 0).
@@ -199,7 +182,7 @@ class Scene {
   /// Traction coupling: each body's boundary mass matrix (rotation-invariant, built once).
   std::vector<Eigen::SparseMatrix<double>> boundary_mass_;
   double max_rigidity_residual_ = 0.0;
-  double energy_reference_ = 0.0;  ///< E^0 + wall-driven scale (+ floor), erg/cm
+  EnergyGuard energy_guard_;  ///< fluid and particles: the explicit-instability stop
   double last_rigidity_residual_ = 0.0;
   long rigidity_iterations_ = 0;
   long last_rigidity_iterations_ = 0;

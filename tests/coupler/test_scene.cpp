@@ -58,7 +58,7 @@ TEST(Scene, BuildsOnlyWhatTheSceneNeeds) {
   EXPECT_TRUE(has(fluid_only, "not built: particles, collisions, rigidity step"));
   EXPECT_TRUE(has(fluid_only, "not built: polymer stress and conformation field"));
   EXPECT_FALSE(has(fluid_only, "fluid fields: velocity (2 per node), pressure (2h mesh), conf"));
-  EXPECT_EQ(fluid_only.modules(), coupler::Scene::plan(pure)) << "check lists what run builds";
+  EXPECT_EQ(fluid_only.modules(), coupler::plan_scene(pure)) << "check lists what run builds";
 
   auto dry = s;
   dry.fluid.reset();
@@ -83,7 +83,7 @@ TEST(Scene, BuildsOnlyWhatTheSceneNeeds) {
   EXPECT_TRUE(rigidity);
   EXPECT_TRUE(single) << "one body needs no neighbour search";
   EXPECT_TRUE(has(particles_only, "not built: fluid, projection, rigidity step"));
-  EXPECT_EQ(both.modules(), coupler::Scene::plan(s));
+  EXPECT_EQ(both.modules(), coupler::plan_scene(s));
 }
 
 TEST(Scene, DensityMatchedDiskAtRestStaysAtRestUnderGravity) {

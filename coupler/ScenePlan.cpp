@@ -1,0 +1,112 @@
+#include "coupler/ScenePlan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+
+#include "fluid/Rheology.hpp"
+#include "particles/CollisionModel.hpp"
+#include "particles/MakeShape.hpp"
+
+namespace dlm::coupler {
+
+namespace {
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+}  // namespace
+
+double archimedes_number(const SceneOptions& o, int k) {
+  const fluid::FluidOptions& f = *o.fluid;
+  const particles::ParticleSpec& b = o.particles->bodies.at(static_cast<std::size_t>(k));
+  const double d = 2.0 * std::sqrt(particles::make_shape(b)->area() / std::numbers::pi);
+  const double g = std::hypot(f.gravity[0], f.gravity[1]);
+  return std::abs(b.density - f.density) * f.density * g * d * d * d / (f.viscosity * f.viscosity);
+}
+
+std::vector<double> traction_shares(const SceneOptions& o) {
+  const std::string& c = o.rigidity.coupling;
+  if (c != "auto" && c != "traction" && c != "split")
+    throw std::invalid_argument("unknown rigidity coupling '" + c +
+                                "'; valid: auto, traction, split");
+  std::vector<double> s;
+  if (!o.fluid || !o.particles) return s;
+  for (int k = 0; k < static_cast<int>(o.particles->bodies.size()); ++k) {
+    if (c == "auto") {
+      const double r = archimedes_number(o, k) / kArchimedesForTraction;
+      const double share = 1.0 / (1.0 + r * r);
+      s.push_back(share < kNegligibleTractionShare ? 0.0 : share);
+    } else {
+      s.push_back(c == "traction" ? 1.0 : 0.0);
+    }
+  }
+  return s;
+}
+
+std::string describe_coupling(const SceneOptions& o) {
+  const std::vector<double> s = traction_shares(o);
+  if (s.empty()) return o.rigidity.coupling + " coupling";
+  const auto [lo, hi] = std::minmax_element(s.begin(), s.end());
+  std::string line = o.rigidity.coupling + " coupling, traction share " + fmt(*lo) +
+                     (*hi > *lo ? " to " + fmt(*hi) : "");
+  if (o.rigidity.coupling == "auto") {
+    double ar_lo = archimedes_number(o, 0), ar_hi = ar_lo;
+    for (int k = 1; k < static_cast<int>(s.size()); ++k) {
+      ar_lo = std::min(ar_lo, archimedes_number(o, k));
+      ar_hi = std::max(ar_hi, archimedes_number(o, k));
+    }
+    line += " (Archimedes number " + fmt(ar_lo) + (ar_hi > ar_lo ? " to " + fmt(ar_hi) : "") +
+            "; 1 / (1 + (Ar / " + fmt(kArchimedesForTraction) + ")^2): 1 creeping, 0 inertial)";
+  }
+  return line;
+}
+
+std::vector<std::string> plan_scene(const SceneOptions& o) {
+  std::vector<std::string> m;
+  std::vector<std::string> left_out;
+  if (o.particles) {
+    m.push_back("particles: " + std::to_string(o.particles->bodies.size()) +
+                " bodies, mesh h_p = " + fmt(o.particles->mesh_h));
+  } else {
+    left_out.push_back("particles, collisions, rigidity step (no bodies)");
+  }
+  if (o.fluid) {
+    const fluid::FluidOptions& f = *o.fluid;
+    const long nx = std::lround(f.lx / f.h), ny = std::lround(f.ly / f.h);
+    const auto& rheology = fluid::rheology_registry().at(f.rheology.name).info;
+    m.push_back("fluid: " + f.rheology.name + ", advection " + f.advection + ", " +
+                std::to_string(nx) + " x " + std::to_string(ny) + " cells of h = " + fmt(f.h) +
+                ", pressure mesh 2h");
+    const bool polymer = !rheology.field.empty();
+    m.push_back(std::string("fluid fields: velocity (2 per node), pressure (2h mesh)") +
+                (polymer ? ", " + rheology.field_label + " (" +
+                               std::to_string(rheology.field_components) + " per node)"
+                         : ""));
+    if (polymer && o.particles)
+      m.push_back("polymer stress: zero inside the bodies (solid indicator per step)");
+    if (!polymer)
+      left_out.push_back("polymer stress and conformation field (" + f.rheology.name + ")");
+  } else if (o.particles) {
+    left_out.push_back("fluid, projection, rigidity step (dry particles)");
+  }
+  if (o.particles) {
+    const auto& collision = o.particles->collision.name;
+    const bool forces = particles::collision_registry().at(collision).info.has_forces;
+    const bool several = o.particles->bodies.size() > 1;
+    m.push_back("collision: " + collision +
+                (forces ? (several ? " (cell-list neighbour search and walls)"
+                                   : " (one body: walls only, no neighbour search)")
+                        : " (no forces)"));
+    m.push_back("integrator: " + o.particles->integrator.model.name +
+                (o.fluid ? "" : " (dry: gravity applied by the integrator)"));
+    if (o.fluid) m.push_back("rigidity: " + o.rigidity.solver + ", " + describe_coupling(o));
+  }
+  for (const auto& l : left_out) m.push_back("not built: " + l);
+  return m;
+}
+
+}  // namespace dlm::coupler
