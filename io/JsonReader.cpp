@@ -185,21 +185,24 @@ void JsonReader::choice_list(const char* key, std::vector<std::string>& value,
   (*resolved_)[key] = value;
 }
 
+double JsonReader::list_entry(const char* key, const Json& array, std::size_t i,
+                              const Range& range) const {
+  const Json& e = array[i];
+  const std::string p = std::string(key) + "/" + std::to_string(i);
+  if (!e.is_number()) fail(p, "must be a number, got " + json_type(e));
+  const double x = e.get<double>();
+  if (!range.contains(x))
+    fail(p, "must be " + range.describe() + " (got " + format_number(x) + ")");
+  return x;
+}
+
 void JsonReader::vec2(const char* key, std::array<double, 2>& value, const Range& range,
                       const char* unit, const char* doc) {
   const std::string def = "[" + format_number(value[0]) + ", " + format_number(value[1]) + "]";
   if (const Json* j = find(key, "[number, number]", unit, def, "each " + range.describe(), doc)) {
     if (!j->is_array() || j->size() != 2)
       fail(key, "must be an array of two numbers, got " + j->dump());
-    for (std::size_t i = 0; i < 2; ++i) {
-      const Json& e = (*j)[i];
-      const std::string p = std::string(key) + "/" + std::to_string(i);
-      if (!e.is_number()) fail(p, "must be a number, got " + json_type(e));
-      const double x = e.get<double>();
-      if (!range.contains(x))
-        fail(p, "must be " + range.describe() + " (got " + format_number(x) + ")");
-      value[i] = x;
-    }
+    for (std::size_t i = 0; i < 2; ++i) value[i] = list_entry(key, *j, i, range);
   }
   (*resolved_)[key] = value;
 }
@@ -215,15 +218,7 @@ void JsonReader::number_list(const char* key, std::vector<double>& value, std::s
     if (j->size() < min_size)
       fail(key, "needs " + rule + " (got " + std::to_string(j->size()) + ")");
     std::vector<double> out;
-    for (std::size_t i = 0; i < j->size(); ++i) {
-      const Json& e = (*j)[i];
-      const std::string p = std::string(key) + "/" + std::to_string(i);
-      if (!e.is_number()) fail(p, "must be a number, got " + json_type(e));
-      const double x = e.get<double>();
-      if (!range.contains(x))
-        fail(p, "must be " + range.describe() + " (got " + format_number(x) + ")");
-      out.push_back(x);
-    }
+    for (std::size_t i = 0; i < j->size(); ++i) out.push_back(list_entry(key, *j, i, range));
     value = out;
   }
   (*resolved_)[key] = value;

@@ -134,6 +134,8 @@ class JsonReader {
   ReadContext& context() { return ctx_; }
 
  private:
+  /// Entry i of the array `array` at `key`: a number in `range`, else fail() at key/i.
+  double list_entry(const char* key, const Json& array, std::size_t i, const Range& range) const;
   const Json* find(const char* key, const char* type, const std::string& unit,
                    const std::string& default_value, const std::string& rule, const char* doc);
 
