@@ -1,5 +1,6 @@
 #include "fluid/OldroydBRheology.hpp"
 
+#include "fluid/StressLoad.hpp"
 #include "fluid/StructuredMesh.hpp"
 
 #include <algorithm>
@@ -75,18 +76,6 @@ std::array<double, 3> local_update(const std::array<double, 3>& c, const Mat2& l
   return out;
 }
 
-/// Gradients of the three P1 hat functions on triangle `tri` (constant), 1/cm.
-std::array<std::array<double, 2>, 3> hat_gradients(const StructuredMesh& mesh,
-                                                   const std::array<int, 3>& tri) {
-  const auto p0 = mesh.node_coordinates(tri[0]);
-  const auto p1 = mesh.node_coordinates(tri[1]);
-  const auto p2 = mesh.node_coordinates(tri[2]);
-  const double two_a = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]);
-  return {{{(p1[1] - p2[1]) / two_a, (p2[0] - p1[0]) / two_a},
-           {(p2[1] - p0[1]) / two_a, (p0[0] - p2[0]) / two_a},
-           {(p0[1] - p1[1]) / two_a, (p1[0] - p0[0]) / two_a}}};
-}
-
 }  // namespace
 
 OldroydBRheology::OldroydBRheology(double eta, double lambda_r, double beta_r, int n_nodes) {
@@ -151,23 +140,18 @@ double OldroydBRheology::min_eigenvalue() const {
 
 void OldroydBRheology::add_stokes_rhs(const RheologyContext& ctx, Eigen::VectorXd& fx,
                                       Eigen::VectorXd& fy) const {
-  // Weak divergence of the explicit polymer stress: f_i -= int tau_p^n : grad phi_i, tau_p
-  // averaged over each h triangle (P1 mean), grad phi_i constant on it.
-  const StructuredMesh& mesh = ctx.mesh;
-  const double area = 0.5 * mesh.h() * mesh.h();
-  for (int t = 0; t < mesh.n_triangles(); ++t) {
-    const auto tri = mesh.triangle(t);
-    std::array<double, 3> tau{0.0, 0.0, 0.0};
-    for (int k = 0; k < 3; ++k) {
-      const auto s = polymer_stress(tri[k]);
-      for (int c = 0; c < 3; ++c) tau[c] += s[c] / 3.0;
-    }
-    const auto g = hat_gradients(mesh, tri);
-    for (int k = 0; k < 3; ++k) {
-      fx[tri[k]] -= area * (tau[0] * g[k][0] + tau[1] * g[k][1]);
-      fy[tri[k]] -= area * (tau[1] * g[k][0] + tau[2] * g[k][1]);
-    }
-  }
+  // The explicit polymer stress tau_p^n, averaged over each h triangle (P1 mean).
+  add_stress_load(
+      ctx.mesh,
+      [&](const std::array<int, 3>& tri) {
+        std::array<double, 3> tau{0.0, 0.0, 0.0};
+        for (int k = 0; k < 3; ++k) {
+          const auto s = polymer_stress(tri[k]);
+          for (int c = 0; c < 3; ++c) tau[c] += s[c] / 3.0;
+        }
+        return std::array<double, 4>{tau[0], tau[1], tau[1], tau[2]};  // symmetric
+      },
+      fx, fy);
 }
 
 void OldroydBRheology::advance(const RheologyContext& ctx) {
@@ -182,7 +166,7 @@ void OldroydBRheology::advance(const RheologyContext& ctx) {
   std::vector<int> count(n, 0);
   for (int t = 0; t < mesh.n_triangles(); ++t) {
     const auto tri = mesh.triangle(t);
-    const auto g = hat_gradients(mesh, tri);
+    const auto g = mesh.hat_gradients(tri);
     double l[4] = {0.0, 0.0, 0.0, 0.0};
     for (int k = 0; k < 3; ++k) {
       l[0] += ux[tri[k]] * g[k][0];

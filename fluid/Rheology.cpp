@@ -1,13 +1,15 @@
 #include "fluid/Rheology.hpp"
 
+#include "fluid/CarreauYasudaRheology.hpp"
 #include "fluid/NewtonianRheology.hpp"
 #include "fluid/OldroydBRheology.hpp"
 
 namespace dlm::fluid {
 
 const RheologyRegistry& rheology_registry() {
-  static const RheologyRegistry registry("rheology", "fluid.rheology",
-                                         {newtonian_rheology_entry(), oldroyd_b_rheology_entry()});
+  static const RheologyRegistry registry(
+      "rheology", "fluid.rheology",
+      {newtonian_rheology_entry(), oldroyd_b_rheology_entry(), carreau_yasuda_rheology_entry()});
   return registry;
 }
 

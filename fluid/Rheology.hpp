@@ -7,7 +7,11 @@
 ///
 /// The solvers treat every model the same way:
 ///  - the implicit viscous operators of Eqs. 28 and 29 use implicit_viscosity() (the total eta
-///    for a Newtonian fluid, the solvent viscosity for Oldroyd-B), fixed for the run;
+///    for a Newtonian fluid, the solvent viscosity for Oldroyd-B, the reference viscosity of a
+///    generalised Newtonian fluid), fixed for the run, so their matrices are built once;
+///  - a viscosity that varies with the flow (variable_viscosity(), viscosity_field()) enters as
+///    the explicit stress 2 (eta(u^n) - eta_ref) D[u^n] (GeneralizedNewtonianRheology.hpp): the
+///    solver needs no rebuilt matrix, and a steady state is that of the full eta(u);
 ///  - an extra stress tau (e.g. the Oldroyd-B polymer stress) enters the Stokes right-hand side
 ///    explicitly as -int tau^n : grad v through add_stokes_rhs();
 ///  - the model advances its own fields (conformation tensor) after the advection sub-step in
@@ -45,6 +49,13 @@ class Rheology {
   virtual std::size_t memory_bytes() const { return 0; }
   virtual std::vector<double> state() const { return {}; }
   virtual void set_state(const std::vector<double>& /*values*/) {}
+  /// True if the viscosity changes with the flow (a generalised Newtonian fluid).
+  virtual bool variable_viscosity() const { return false; }
+  /// The viscosity on each h triangle of ctx.mesh for the velocity in ctx, g/(cm s) (size
+  /// n_triangles); default: implicit_viscosity() everywhere.
+  virtual void viscosity_field(const RheologyContext& ctx, Eigen::VectorXd& eta) const {
+    eta.setConstant(ctx.mesh.n_triangles(), implicit_viscosity());
+  }
   /// Solid indicator per velocity node, chi in [0, 1] (1 inside a particle), from the coupler:
   /// a model with extra stress makes it vanish where chi = 1. Empty = no solid. Default: ignored.
   virtual void set_solid_fraction(const Eigen::VectorXd& /*chi*/) {}

@@ -29,6 +29,17 @@ int cells_along(double length, double h, const char* what) {
 StructuredMesh::StructuredMesh(double lx, double ly, double h)
     : lx_(lx), ly_(ly), h_(h), nx_(cells_along(lx, h, "lx")), ny_(cells_along(ly, h, "ly")) {}
 
+std::array<std::array<double, 2>, 3> StructuredMesh::hat_gradients(
+    const std::array<int, 3>& tri) const {
+  const auto p0 = node_coordinates(tri[0]);
+  const auto p1 = node_coordinates(tri[1]);
+  const auto p2 = node_coordinates(tri[2]);
+  const double two_a = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]);
+  return {{{(p1[1] - p2[1]) / two_a, (p2[0] - p1[0]) / two_a},
+           {(p2[1] - p0[1]) / two_a, (p0[0] - p2[0]) / two_a},
+           {(p0[1] - p1[1]) / two_a, (p1[0] - p0[0]) / two_a}}};
+}
+
 std::array<int, 3> StructuredMesh::triangle(int t) const {
   const int cell = t / 2;
   const int i = cell % nx_;

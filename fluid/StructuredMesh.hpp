@@ -48,6 +48,8 @@ class StructuredMesh {
   }
   /// The three node ids of triangle `t`, counter-clockwise.
   std::array<int, 3> triangle(int t) const;
+  /// Gradients of the three P1 hat functions of triangle `tri` (constant on it), 1/cm.
+  std::array<std::array<double, 2>, 3> hat_gradients(const std::array<int, 3>& tri) const;
   /// All triangles as a flat array of 3 n_triangles node ids (for HDF5/XDMF output).
   std::vector<int> triangle_connectivity() const;
   /// SideFlag bits of node `id` (0 for an interior node).
