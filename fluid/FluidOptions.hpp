@@ -44,11 +44,7 @@ struct FluidOptions {
   /// Velocity-block solver of Eqs. 28/29 (VelocityBlockSolver): "auto" (multigrid-CG when the
   /// mesh allows it, rho/dt > 0 and the block has >= multigrid_min_nodes unknowns per
   /// component, else sparse Cholesky) | "cholesky" | "multigrid".
-  std::string velocity_solver = "auto";
-  int multigrid_min_nodes = 20000;  ///< [unknowns per component] "auto" threshold (see above)
-  /// [1] relative tolerance of the multigrid velocity solves = inner_tol_ratio * solver_tol
-  /// (floored at 1e-14): inexact inner solves of Uzawa-CG and the Eq. 29 viscous solve.
-  double inner_tol_ratio = 1e-2;
+  core::ModelChoice velocity_solver{"auto", {}};
 };
 
 }  // namespace dlm::fluid

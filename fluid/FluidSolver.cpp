@@ -31,10 +31,6 @@ const FluidOptions& validated(const FluidOptions& o, double dt) {
   require(o.max_iterations >= 1, "max_iterations must be >= 1");
   require(o.max_speed > 0.0, "max_speed must be > 0 cm/s");
   require(o.n_threads >= 0, "n_threads must be >= 0 (0 = all cores)");
-  require(VelocityBlockSolver::is_method(o.velocity_solver),
-          "velocity_solver must be auto, cholesky or multigrid (got '" + o.velocity_solver + "')");
-  require(o.multigrid_min_nodes >= 0, "multigrid_min_nodes must be >= 0");
-  require(o.inner_tol_ratio > 0.0 && o.inner_tol_ratio <= 1.0, "inner_tol_ratio must be in (0, 1]");
   require(std::isfinite(o.gravity[0]) && std::isfinite(o.gravity[1]), "gravity must be finite");
   require(o.h > 0.0, "h must be > 0 cm");
   // The 2h pressure mesh needs an even number of cells per side.
@@ -67,14 +63,12 @@ FluidSolver::FluidSolver(const FluidOptions& options, double dt)
   check_wall_flux();
   const double eta = rheology_->implicit_viscosity();
   const double c_mass = options_.density / dt_;
-  stokes_ = std::make_unique<StokesSolver>(
-      *ops_, dirichlet_, c_mass, options_.alpha * eta, options_.solver_tol, options_.max_iterations,
-      options_.velocity_solver, options_.multigrid_min_nodes, options_.inner_tol_ratio);
+  stokes_ = std::make_unique<StokesSolver>(*ops_, dirichlet_, c_mass, options_.alpha * eta,
+                                           options_.solver_tol, options_.max_iterations,
+                                           options_.velocity_solver);
   if (options_.beta > 0.0 && options_.beta != options_.alpha) {
-    beta_block_ = std::make_unique<VelocityBlockSolver>(
-        *ops_, dirichlet_, c_mass, options_.beta * eta, options_.velocity_solver,
-        std::max(options_.inner_tol_ratio * options_.solver_tol, 1e-14),
-        options_.multigrid_min_nodes);
+    beta_block_ = make_velocity_block_solver(options_.velocity_solver, *ops_, dirichlet_, c_mass,
+                                             options_.beta * eta, options_.solver_tol);
   }
   ux_ = wall_x_;
   uy_ = wall_y_;

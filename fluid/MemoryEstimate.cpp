@@ -5,6 +5,7 @@
 
 #include "fluid/Rheology.hpp"
 #include "fluid/StructuredMesh.hpp"
+#include "fluid/VelocityBlockSolver.hpp"
 
 namespace dlm::fluid {
 
@@ -24,10 +25,11 @@ std::size_t estimate_memory_bytes(const FluidOptions& options) {
   // all levels, + 5 CG vectors) = 18 doubles per node instead.
   const bool coarsens = mesh.nx() % 2 == 0 && mesh.ny() % 2 == 0 && mesh.nx() >= 4 &&
                         mesh.ny() >= 4 && n_interior > 1024.0;
-  const bool multigrid =
-      coarsens &&
-      (options.velocity_solver == "multigrid" ||
-       (options.velocity_solver == "auto" && n_interior >= options.multigrid_min_nodes));
+  const auto& solver = velocity_solver_registry().at(options.velocity_solver.name);
+  const bool multigrid = coarsens && solver.info.wants_multigrid(
+                                         core::Parameters::with_defaults(
+                                             solver.parameters, options.velocity_solver.parameters),
+                                         n_interior, 1.0);  // rho / dt > 0
   const double factor_bytes = multigrid ? n_factors * 18.0 * 8.0 * n_v
                                         : n_factors * 12.0 * per_row * n_interior;  // value + row
   // Everything else (matrices, assembly triplets at their transient peak, fields, the pressure

@@ -21,15 +21,13 @@ void remove_mean(Eigen::VectorXd& v) {
 
 StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& dirichlet,
                            double c_mass, double c_visc, double tol, int max_iterations,
-                           const std::string& velocity_solver, int min_multigrid_nodes,
-                           double inner_tol_ratio)
+                           const core::ModelChoice& velocity_solver)
     : ops_(ops),
-      block_(ops, dirichlet, c_mass, c_visc, velocity_solver,
-             std::max(inner_tol_ratio * tol, 1e-14), min_multigrid_nodes),
+      block_(make_velocity_block_solver(velocity_solver, ops, dirichlet, c_mass, c_visc, tol)),
       c_mass_(c_mass),
       c_visc_(c_visc),
       tol_(tol),
-      inner_tol_(std::max(inner_tol_ratio * tol, 1e-14)),
+      inner_tol_(inner_tolerance(velocity_solver, tol)),
       max_iterations_(max_iterations) {
   if (!(c_mass >= 0.0) || !(c_visc > 0.0)) {
     throw std::invalid_argument("StokesSolver: need c_mass >= 0 and c_visc > 0 (got " +
@@ -39,20 +37,20 @@ StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& d
     throw std::invalid_argument("StokesSolver: need 0 < tol < 1 and max_iterations >= 1");
   }
   // B0: columns of interior velocity nodes only.
-  const auto& index = block_.interior_index();
+  const auto& index = block_->interior_index();
   auto restrict_columns = [&](const FluidOperators::Matrix& b) {
     std::vector<Eigen::Triplet<double>> t;
     t.reserve(static_cast<std::size_t>(b.nonZeros()));
     for (int r = 0; r < b.outerSize(); ++r)
       for (FluidOperators::Matrix::InnerIterator it(b, r); it; ++it)
         if (index[it.col()] >= 0) t.emplace_back(r, index[it.col()], it.value());
-    FluidOperators::Matrix m(b.rows(), block_.n_interior());
+    FluidOperators::Matrix m(b.rows(), block_->n_interior());
     m.setFromTriplets(t.begin(), t.end());
     return m;
   };
   auto dirichlet_columns = [&](const FluidOperators::Matrix& b) {
     std::vector<int> local(index.size(), -1);
-    const auto& nodes = block_.dirichlet_nodes();
+    const auto& nodes = block_->dirichlet_nodes();
     for (std::size_t k = 0; k < nodes.size(); ++k) local[nodes[k]] = static_cast<int>(k);
     std::vector<Eigen::Triplet<double>> t;
     for (int r = 0; r < b.outerSize(); ++r)
@@ -112,7 +110,7 @@ StokesSolver::Result StokesSolver::solve(const Eigen::VectorXd& fx, const Eigen:
                                          const Eigen::VectorXd& udx, const Eigen::VectorXd& udy,
                                          Eigen::VectorXd& ux, Eigen::VectorXd& uy,
                                          Eigen::VectorXd& p) const {
-  const int n_nodes = block_.n_nodes();
+  const int n_nodes = block_->n_nodes();
   const Eigen::Index n_p = b0x_.rows();
   if (fx.size() != n_nodes || fy.size() != n_nodes || udx.size() != n_nodes ||
       udy.size() != n_nodes) {
@@ -121,10 +119,10 @@ StokesSolver::Result StokesSolver::solve(const Eigen::VectorXd& fx, const Eigen:
   if (p.size() != n_p) p = Eigen::VectorXd::Zero(n_p);
 
   // Dirichlet lifting: b = f_I - A_ID u_D and g = -B u_D (boundary columns only).
-  const Eigen::VectorXd bx = block_.lifted_rhs(fx, udx);
-  const Eigen::VectorXd by = block_.lifted_rhs(fy, udy);
-  Eigen::VectorXd g = -(bdx_ * block_.dirichlet_values(udx));
-  g.noalias() -= bdy_ * block_.dirichlet_values(udy);
+  const Eigen::VectorXd bx = block_->lifted_rhs(fx, udx);
+  const Eigen::VectorXd by = block_->lifted_rhs(fy, udy);
+  Eigen::VectorXd g = -(bdx_ * block_->dirichlet_values(udx));
+  g.noalias() -= bdy_ * block_->dirichlet_values(udy);
 
   // Warm start p_0, u_0 = A^{-1}(b + B0^T p_0) in one solve (guess: the incoming velocity).
   remove_mean(p);
@@ -133,17 +131,17 @@ StokesSolver::Result StokesSolver::solve(const Eigen::VectorXd& fx, const Eigen:
   Eigen::VectorXd wy;
   Eigen::VectorXd vx;
   Eigen::VectorXd vy;
-  if (block_.uses_multigrid() && ux.size() == n_nodes && uy.size() == n_nodes) {
-    vx = block_.restrict(ux);
-    vy = block_.restrict(uy);
+  if (block_->uses_multigrid() && ux.size() == n_nodes && uy.size() == n_nodes) {
+    vx = block_->restrict(ux);
+    vy = block_->restrict(uy);
   }
   if (warm) {
     gradient(p, wx, wy);
     wx += bx;
     wy += by;
-    block_.solve_interior(wx, wy, vx, vy, inner_tol_);
+    block_->solve_interior(wx, wy, vx, vy, inner_tol_);
   } else {
-    block_.solve_interior(bx, by, vx, vy, inner_tol_);
+    block_->solve_interior(bx, by, vx, vy, inner_tol_);
   }
   Eigen::VectorXd r;
   divergence(vx, vy, r);
@@ -157,7 +155,7 @@ StokesSolver::Result StokesSolver::solve(const Eigen::VectorXd& fx, const Eigen:
   if (warm) {
     Eigen::VectorXd sx;
     Eigen::VectorXd sy;
-    block_.solve_interior(bx, by, sx, sy, 1e-3);
+    block_->solve_interior(bx, by, sx, sy, 1e-3);
     Eigen::VectorXd r_ref;
     divergence(sx, sy, r_ref);
     r_ref = g - r_ref;
@@ -188,7 +186,7 @@ StokesSolver::Result StokesSolver::solve(const Eigen::VectorXd& fx, const Eigen:
                                   std::max(inner_tol_, 1e-4));
     Eigen::VectorXd sx;  // zero initial guess
     Eigen::VectorXd sy;
-    block_.solve_interior(wx, wy, sx, sy, eta);
+    block_->solve_interior(wx, wy, sx, sy, eta);
     wx.swap(sx);
     wy.swap(sy);
     divergence(wx, wy, q);  // q = S d
@@ -215,12 +213,12 @@ StokesSolver::Result StokesSolver::solve(const Eigen::VectorXd& fx, const Eigen:
   p.array() -= ops_.pressure_lumped_mass().dot(p) / ops_.pressure_lumped_mass().sum();
   if (ux.size() != n_nodes) ux.resize(n_nodes);
   if (uy.size() != n_nodes) uy.resize(n_nodes);
-  for (int n : block_.dirichlet_nodes()) {
+  for (int n : block_->dirichlet_nodes()) {
     ux[n] = udx[n];
     uy[n] = udy[n];
   }
-  block_.extend(vx, ux);
-  block_.extend(vy, uy);
+  block_->extend(vx, ux);
+  block_->extend(vy, uy);
   const auto bad = kernels::first_non_finite(p);
   if (bad >= 0 || kernels::first_non_finite(ux) >= 0 || kernels::first_non_finite(uy) >= 0) {
     throw FluidFailure("Stokes sub-step (Eq. 28): non-finite velocity or pressure after " +
@@ -233,7 +231,7 @@ std::size_t StokesSolver::memory_bytes() const {
   const auto bytes = [](const FluidOperators::Matrix& m) {
     return static_cast<std::size_t>(m.nonZeros()) * (sizeof(double) + sizeof(int));
   };
-  return block_.memory_bytes() + bytes(b0x_) + bytes(b0y_) + bytes(b0xt_) + bytes(b0yt_) +
+  return block_->memory_bytes() + bytes(b0x_) + bytes(b0y_) + bytes(b0xt_) + bytes(b0yt_) +
          bytes(bdx_) + bytes(bdy_) +
          static_cast<std::size_t>(kp_llt_.matrixL().nestedExpression().nonZeros()) *
              (sizeof(double) + sizeof(int));

@@ -39,12 +39,11 @@ class StokesSolver {
 
   /// Throws std::invalid_argument for c_mass < 0, c_visc <= 0, tol outside (0,1) or
   /// max_iterations < 1; FluidFailure if a factorisation fails.
-  /// velocity_solver, min_multigrid_nodes: see VelocityBlockSolver; inner_tol_ratio: relative
-  /// tolerance of the multigrid velocity solves over tol (floored at 1e-14).
+  /// velocity_solver: the block solver by name with its parameters (VelocityBlockSolver.hpp;
+  /// the multigrid inner solves stop at inner_tolerance(velocity_solver, tol)).
   StokesSolver(const FluidOperators& ops, const std::vector<char>& dirichlet, double c_mass,
                double c_visc, double tol, int max_iterations,
-               const std::string& velocity_solver = "auto", int min_multigrid_nodes = 20000,
-               double inner_tol_ratio = 1e-2);
+               const core::ModelChoice& velocity_solver = {"auto", {}});
 
   /// Solves the problem above. fx, fy: load vectors (int f . phi_i, all nodes; Dirichlet rows
   /// ignored); udx, udy: full vectors read at Dirichlet nodes only; p: initial guess in, zero-mean
@@ -55,7 +54,7 @@ class StokesSolver {
                const Eigen::VectorXd& udy, Eigen::VectorXd& ux, Eigen::VectorXd& uy,
                Eigen::VectorXd& p) const;
 
-  const VelocityBlockSolver& velocity_block() const { return block_; }
+  const VelocityBlockSolver& velocity_block() const { return *block_; }
   std::size_t memory_bytes() const;
 
  private:
@@ -67,7 +66,7 @@ class StokesSolver {
   void gradient(const Eigen::VectorXd& p, Eigen::VectorXd& wx, Eigen::VectorXd& wy) const;
 
   const FluidOperators& ops_;
-  VelocityBlockSolver block_;
+  std::unique_ptr<VelocityBlockSolver> block_;
   double c_mass_;
   double c_visc_;
   double tol_;

@@ -27,27 +27,10 @@ int component_threads() {
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> VelocityBlockSolver::method_registry() {
-  return {{"auto", "multigrid-CG where the mesh allows it and it is large, else sparse Cholesky"},
-          {"cholesky", "sparse Cholesky (AMD ordering), factored once"},
-          {"multigrid", "CG with a geometric multigrid V-cycle on the nested meshes"}};
-}
-
-bool VelocityBlockSolver::is_method(const std::string& name) {
-  for (const auto& [m, description] : method_registry())
-    if (m == name) return true;
-  return false;
-}
-
 VelocityBlockSolver::VelocityBlockSolver(const FluidOperators& ops,
                                          const std::vector<char>& dirichlet, double c_mass,
-                                         double c_visc, const std::string& method, double tol,
-                                         int min_multigrid_nodes)
+                                         double c_visc, bool multigrid, double tol)
     : c_mass_(c_mass), c_visc_(c_visc), to_interior_(dirichlet.size(), -1), tol_(tol) {
-  if (!is_method(method)) {
-    throw std::invalid_argument("velocity_solver: unknown method '" + method +
-                                "' (valid: auto, cholesky, multigrid)");
-  }
   for (std::size_t n = 0; n < dirichlet.size(); ++n) {
     if (dirichlet[n]) continue;
     to_interior_[n] = static_cast<int>(interior_.size());
@@ -73,9 +56,7 @@ VelocityBlockSolver::VelocityBlockSolver(const FluidOperators& ops,
     a_id_.setFromTriplets(t.begin(), t.end());
     a_id_.makeCompressed();
   }
-  const bool want_mg = method == "multigrid" ||
-                       (method == "auto" && c_mass > 0.0 && n_interior() >= min_multigrid_nodes);
-  if (want_mg) mg_ = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc);
+  if (multigrid) mg_ = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc);
   if (mg_) return;  // no factor needed
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<std::size_t>(a_full_.nonZeros()));
@@ -199,6 +180,66 @@ std::size_t VelocityBlockSolver::memory_bytes() const {
          static_cast<std::size_t>(a_id_.nonZeros()) * (sizeof(double) + sizeof(int)) +
          static_cast<std::size_t>(a_full_.nonZeros()) * (sizeof(double) + sizeof(int)) +
          (interior_.size() + to_interior_.size()) * sizeof(int);
+}
+
+namespace {
+core::ParameterSpec inner_tol_ratio_spec() {
+  return core::number("inner_tol_ratio", 1e-2, 0.0, 1.0, "",
+                      "multigrid velocity solves stop at this ratio x solver_tol (inexact Uzawa "
+                      "inner solves)",
+                      true);
+}
+
+VelocitySolverRegistry::Entry entry(std::string name, std::string description,
+                                    std::vector<core::ParameterSpec> parameters,
+                                    VelocitySolverInfo info) {
+  return {std::move(name), std::move(description), std::move(parameters),
+          [want = info.wants_multigrid](const core::Parameters& p, const FluidOperators& ops,
+                                        const std::vector<char>& dirichlet, double c_mass,
+                                        double c_visc, double solver_tol) {
+            const double n_interior =
+                static_cast<double>(std::count(dirichlet.begin(), dirichlet.end(), 0));
+            const double ratio = p.has("inner_tol_ratio") ? p.number("inner_tol_ratio") : 1e-2;
+            return std::make_unique<VelocityBlockSolver>(ops, dirichlet, c_mass, c_visc,
+                                                         want(p, n_interior, c_mass),
+                                                         std::max(ratio * solver_tol, 1e-14));
+          },
+          std::move(info)};
+}
+}  // namespace
+
+const VelocitySolverRegistry& velocity_solver_registry() {
+  static const VelocitySolverRegistry registry(
+      "velocity solver", "fluid.velocity_solver",
+      {entry("auto", "multigrid-CG where the mesh allows it and it is large, else sparse Cholesky",
+             {core::integer("multigrid_min_nodes", 20000, 0, 1000000000,
+                            "unknowns per component from which multigrid is used"),
+              inner_tol_ratio_spec()},
+             {[](const core::Parameters& p, double n_interior, double c_mass) {
+               return c_mass > 0.0 &&
+                      n_interior >= static_cast<double>(p.integer("multigrid_min_nodes"));
+             }}),
+       entry("cholesky", "sparse Cholesky (AMD ordering), factored once", {},
+             {[](const core::Parameters&, double, double) { return false; }}),
+       entry("multigrid", "CG with a geometric multigrid V-cycle on the nested meshes",
+             {inner_tol_ratio_spec()},
+             {[](const core::Parameters&, double, double) { return true; }})});
+  return registry;
+}
+
+std::unique_ptr<VelocityBlockSolver> make_velocity_block_solver(const core::ModelChoice& choice,
+                                                                const FluidOperators& ops,
+                                                                const std::vector<char>& dirichlet,
+                                                                double c_mass, double c_visc,
+                                                                double solver_tol) {
+  return velocity_solver_registry().make(choice, ops, dirichlet, c_mass, c_visc, solver_tol);
+}
+
+double inner_tolerance(const core::ModelChoice& choice, double solver_tol) {
+  const auto& e = velocity_solver_registry().at(choice.name);
+  const core::Parameters p = core::Parameters::with_defaults(e.parameters, choice.parameters);
+  const double ratio = p.has("inner_tol_ratio") ? p.number("inner_tol_ratio") : 1e-2;
+  return std::max(ratio * solver_tol, 1e-14);
 }
 
 }  // namespace dlm::fluid

@@ -1,8 +1,9 @@
 #pragma once
 /// \file VelocityBlockSolver.hpp
 /// Solver of the scalar velocity block A = c_mass M + c_visc K of Eqs. 28 and 29 with Dirichlet
-/// nodes eliminated: A_II u_I = f_I - A_ID u_D. A_II is SPD and fixed for fixed dt. Two methods
-/// (FluidOptions::velocity_solver), the two components in parallel (OpenMP, one thread each):
+/// nodes eliminated: A_II u_I = f_I - A_ID u_D. A_II is SPD and fixed for fixed dt. Two methods,
+/// chosen by name (FluidOptions::velocity_solver, velocity_solver_registry() below, each name
+/// with its parameters), the two components in parallel (OpenMP, one thread each):
 ///  - "cholesky": factored once by sparse Cholesky (Eigen::SimplicialLLT, AMD ordering); each
 ///    solve is two triangular sweeps per component, exact to rounding. The sweeps are memory-
 ///    bandwidth bound (6.6M factor non-zeros at h = 1/96 on the seed channel, 60-100 ms per
@@ -12,10 +13,13 @@
 ///    memory, solves to a relative residual `tol` from an initial guess (3-8 iterations per
 ///    solve, each ~8 bandwidth-bound passes over the fine vectors; bench/fluid). Needs a uniform
 ///    mesh with every boundary node Dirichlet.
-///  - "auto": multigrid when it applies, c_mass > 0 and n_interior >= min_multigrid_nodes
+///  - "auto": multigrid when it applies, c_mass > 0 and n_interior >= multigrid_min_nodes
 ///    (below that the Cholesky factor is small and cheap); else Cholesky.
+/// Parameters: multigrid_min_nodes ("auto"), inner_tol_ratio ("auto", "multigrid": the
+/// multigrid solves stop at inner_tol_ratio x the fluid's solver_tol, floored at 1e-14).
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -25,6 +29,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include "core/Registry.hpp"
 #include "fluid/FluidOperators.hpp"
 #include "fluid/VelocityMultigrid.hpp"
 
@@ -32,18 +37,12 @@ namespace dlm::fluid {
 
 class VelocityBlockSolver {
  public:
-  /// `dirichlet[n]` != 0 marks prescribed velocity nodes. `method`: "auto" | "cholesky" |
-  /// "multigrid" (see above; "multigrid" falls back to Cholesky where it does not apply); `tol`:
-  /// relative residual of the multigrid solves. Throws std::invalid_argument for an unknown
-  /// method, FluidFailure if a factorisation fails (c_mass, c_visc must be >= 0 and not both 0;
-  /// checked by the caller).
+  /// `dirichlet[n]` != 0 marks prescribed velocity nodes. `multigrid`: use the multigrid path
+  /// where the mesh allows it (else Cholesky); `tol`: relative residual of the multigrid solves.
+  /// Throws FluidFailure if a factorisation fails (c_mass, c_visc must be >= 0 and not both 0;
+  /// checked by the caller). Scenes build it by name: make_velocity_block_solver().
   VelocityBlockSolver(const FluidOperators& ops, const std::vector<char>& dirichlet, double c_mass,
-                      double c_visc, const std::string& method = "auto", double tol = 1e-10,
-                      int min_multigrid_nodes = 20000);
-
-  /// The `method` names with a one-line description each (FluidOptions::velocity_solver).
-  static std::vector<std::pair<std::string, std::string>> method_registry();
-  static bool is_method(const std::string& name);
+                      double c_visc, bool multigrid, double tol);
 
   int n_nodes() const { return static_cast<int>(to_interior_.size()); }
   int n_interior() const { return static_cast<int>(interior_.size()); }
@@ -102,5 +101,31 @@ class VelocityBlockSolver {
   mutable std::array<long long, 2> mg_iterations_{0, 0};
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
 };
+
+/// What the memory estimate needs of a method without building it.
+struct VelocitySolverInfo {
+  /// True if the method asks for the multigrid path for a block of `n_interior` unknowns per
+  /// component and mass coefficient `c_mass` (the mesh must still allow it).
+  std::function<bool(const core::Parameters&, double n_interior, double c_mass)> wants_multigrid;
+};
+
+/// Methods are built on (operators, Dirichlet flags, c_mass, c_visc, the fluid's solver_tol).
+using VelocitySolverRegistry =
+    core::Registry<VelocityBlockSolver, VelocitySolverInfo, const FluidOperators&,
+                   const std::vector<char>&, double, double, double>;
+
+/// "auto", "cholesky", "multigrid".
+const VelocitySolverRegistry& velocity_solver_registry();
+
+/// The block solver `choice` names (fluid.velocity_solver with its parameters).
+std::unique_ptr<VelocityBlockSolver> make_velocity_block_solver(const core::ModelChoice& choice,
+                                                                const FluidOperators& ops,
+                                                                const std::vector<char>& dirichlet,
+                                                                double c_mass, double c_visc,
+                                                                double solver_tol);
+
+/// The relative tolerance of the inexact inner solves: inner_tol_ratio x solver_tol, floored at
+/// 1e-14 (the ratio's default where the method has none: Cholesky is exact anyway).
+double inner_tolerance(const core::ModelChoice& choice, double solver_tol);
 
 }  // namespace dlm::fluid

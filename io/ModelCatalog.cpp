@@ -3,7 +3,6 @@
 #include "coupler/RigiditySolver.hpp"
 #include "fluid/AdvectionScheme.hpp"
 #include "fluid/Rheology.hpp"
-#include "fluid/VelocityBlockSolver.hpp"
 #include "fluid/WallConditions.hpp"
 
 namespace dlm::io {
@@ -18,9 +17,6 @@ std::vector<Choice> to_choices(const std::vector<std::pair<std::string, std::str
 
 std::vector<Choice> advection_choices() {
   return registry_choices(fluid::advection_registry());
-}
-std::vector<Choice> velocity_solver_choices() {
-  return to_choices(fluid::VelocityBlockSolver::method_registry());
 }
 std::vector<Choice> wall_profile_choices() {
   return to_choices(fluid::WallConditions::profile_registry());

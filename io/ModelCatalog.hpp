@@ -12,7 +12,6 @@ namespace dlm::io {
 
 std::vector<Choice> advection_choices();
 std::vector<Choice> wall_profile_choices();
-std::vector<Choice> velocity_solver_choices();
 std::vector<Choice> rigidity_choices();
 std::vector<Choice> rigidity_coupling_choices();
 std::vector<Choice> field_choices();

@@ -9,6 +9,7 @@
 
 #include "coupler/Scene.hpp"
 #include "fluid/Rheology.hpp"
+#include "fluid/VelocityBlockSolver.hpp"
 #include "io/ConfigError.hpp"
 #include "io/JsonReader.hpp"
 #include "io/ModelCatalog.hpp"
@@ -59,13 +60,8 @@ void read_fluid(JsonReader r, fluid::FluidOptions& f,
             "Uzawa-CG iteration limit of the Stokes sub-step (Eq. 28)");
   r.number("max_speed", f.max_speed, Range::positive(1e12), "cm/s",
            "a nodal speed above this is reported as divergence (exit 3)");
-  r.choice("velocity_solver", f.velocity_solver, velocity_solver_choices(),
-           "solver of the velocity blocks of Eqs. 28 and 29");
-  r.integer("multigrid_min_nodes", f.multigrid_min_nodes, 0, 1000000000,
-            "velocity_solver auto: unknowns per component from which multigrid is used");
-  r.number(
-      "inner_tol_ratio", f.inner_tol_ratio, Range::open_closed(0.0, 1.0), "",
-      "multigrid velocity solves stop at this ratio x solver_tol (inexact Uzawa inner solves)");
+  r.model("velocity_solver", f.velocity_solver, model_entries(fluid::velocity_solver_registry()),
+          "solver of the velocity blocks of Eqs. 28 and 29");
   r.integer("threads", f.n_threads, 0, 256, "OpenMP threads for fluid kernels (0: all cores)");
   JsonReader walls = r.object("walls", "prescribed wall velocities (no-slip when absent)");
   const char* names[4] = {"bottom", "right", "top", "left"};

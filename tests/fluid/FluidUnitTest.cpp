@@ -335,7 +335,7 @@ FluidState run_box(const std::string& method, double eta, double dt, int n_steps
   o.gravity = {0.0, -981.0};
   o.walls[static_cast<int>(Side::top)].u = 1.0;
   o.solver_tol = 1e-10;
-  o.velocity_solver = method;
+  o.velocity_solver.name = method;
   o.n_threads = 1;
   FluidSolver s(o, dt);
   s.set_initial_velocity([](double x, double y) -> std::array<double, 2> {
@@ -374,16 +374,16 @@ TEST(VelocityBlock, MultigridMatchesCholeskyToSolverTolerance) {
 
 TEST(VelocityBlock, AutoChoosesAndRejectsUnknownMethod) {
   FluidOptions o = small_box(1.0, 1.0, 1.0 / 64);
-  o.velocity_solver = "lu";
+  o.velocity_solver.name = "lu";
   EXPECT_THROW(FluidSolver(o, 0.01), std::invalid_argument);
-  o.velocity_solver = "auto";  // 63 x 63 unknowns per component: below multigrid_min_nodes
+  o.velocity_solver.name = "auto";  // 63 x 63 unknowns per component: below multigrid_min_nodes
   EXPECT_FALSE(FluidSolver(o, 0.01).stokes_solver().velocity_block().uses_multigrid());
-  o.multigrid_min_nodes = 0;
+  o.velocity_solver.parameters.set("multigrid_min_nodes", 0);
   EXPECT_TRUE(FluidSolver(o, 0.01).stokes_solver().velocity_block().uses_multigrid());
   o.lx = 1.5;  // 96 x 64 cells
   EXPECT_TRUE(FluidSolver(o, 0.01).stokes_solver().velocity_block().uses_multigrid());
   o.h = 1.0 / 16;  // too small to coarsen below 1024 unknowns: Cholesky even if asked
-  o.velocity_solver = "multigrid";
+  o.velocity_solver = {"multigrid", {}};
   EXPECT_FALSE(FluidSolver(o, 0.01).stokes_solver().velocity_block().uses_multigrid());
 }
 
