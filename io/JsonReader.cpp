@@ -300,10 +300,18 @@ void JsonReader::model(const char* key, core::ModelChoice& choice_value,
       if (s.key == k) return true;
     return false;
   };
+  // Document mode: each key once, with the names of every entry that declares it.
+  const auto declared_by_names = [&](const std::string& k) {
+    std::string names;
+    for (const auto& e : entries)
+      for (const auto& s : *e.parameters)
+        if (s.key == k) names += (names.empty() ? "`" : ", `") + e.name + "`";
+    return names;
+  };
   for (const auto& s : *chosen->parameters) {
     if (choice_value.parameters.has(s.key))
       read.set(s.key, choice_value.parameters.values().at(s.key));
-    parameter(s, read, ctx_.document ? "`" + chosen->name + "`: " + s.doc : s.doc);
+    parameter(s, read, ctx_.document ? declared_by_names(s.key) + ": " + s.doc : s.doc);
   }
   choice_value.parameters = read;
   std::vector<std::string> seen;
@@ -311,13 +319,13 @@ void JsonReader::model(const char* key, core::ModelChoice& choice_value,
     if (&e == chosen) continue;
     for (const auto& s : *e.parameters) {
       if (declared_by(*chosen, s.key)) continue;
-      if (ctx_.document) {  // listed once per entry that declares it
-        core::Parameters scratch;
-        parameter(s, scratch, "`" + e.name + "`: " + s.doc);
-        continue;
-      }
       if (std::find(seen.begin(), seen.end(), s.key) != seen.end()) continue;
       seen.push_back(s.key);
+      if (ctx_.document) {  // listed once, with every entry that declares it
+        core::Parameters scratch;
+        parameter(s, scratch, declared_by_names(s.key) + ": " + s.doc);
+        continue;
+      }
       known_.push_back(s.key);
       if (node_ && node_->contains(s.key))
         ctx_.warnings.push_back(path_of(s.key) + " belongs to " + path_of(key) + " \"" + e.name +
