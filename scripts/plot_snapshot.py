@@ -22,7 +22,22 @@ matplotlib.use("Agg")
 import matplotlib.colors as colors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.tri as mtri  # noqa: E402
-from matplotlib.patches import Circle, Ellipse  # noqa: E402
+from matplotlib.patches import Circle, Ellipse, Polygon  # noqa: E402
+
+
+def polygon_outline(xy, x, y, theta):
+    """World vertices of a polygon body: shoelace centroid (Bourke 1988) moved to (x, y)."""
+    v = list(zip(xy[0::2], xy[1::2]))
+    a = cx = cy = 0.0
+    for (x0, y0), (x1, y1) in zip(v, v[1:] + v[:1]):
+        c = x0 * y1 - x1 * y0
+        a += c / 2
+        cx += (x0 + x1) * c
+        cy += (y0 + y1) * c
+    cx, cy = cx / (6 * a), cy / (6 * a)
+    ct, st = math.cos(theta), math.sin(theta)
+    return [(x + ct * (px - cx) - st * (py - cy), y + st * (px - cx) + ct * (py - cy))
+            for px, py in v]
 
 
 def main():
@@ -71,11 +86,15 @@ def main():
         for r in rows[t]:
             b = bodies[int(r["id"])]
             x, y = float(r["x"]), float(r["y"])
+            th = float(r["theta"])
             if b["shape"] == "disk":
                 ax.add_patch(Circle((x, y), b["radius"], fc="white", ec="black", lw=0.8))
-            else:
-                ax.add_patch(Ellipse((x, y), 2 * b["a"], 2 * b["b"],
-                                     angle=math.degrees(float(r["theta"])), fc="white", ec="black"))
+            elif b["shape"] == "ellipse":
+                ax.add_patch(Ellipse((x, y), 2 * b["semi_major"], 2 * b["semi_minor"],
+                                     angle=math.degrees(th), fc="white", ec="black", lw=0.8))
+            else:  # polygon: vertices about their centroid (the body centre), rotated by theta
+                ax.add_patch(Polygon(polygon_outline(b["vertices"], x, y, th), closed=True,
+                                     fc="white", ec="black", lw=0.8))
         ax.set_xlim(0, lx)
         ax.set_ylim(0, ly)
         ax.set_aspect("equal")
