@@ -38,7 +38,7 @@ RheologyRegistry::Entry carreau_yasuda_rheology_entry() {
                 o.viscosity, p.number("infinite_shear_viscosity"), p.number("time_constant"),
                 p.number("power_index"), p.number("yasuda_exponent"));
           },
-          {}};
+          {"", "", 0, "", 0, true}};
 }
 
 }  // namespace dlm::fluid

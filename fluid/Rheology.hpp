@@ -69,6 +69,8 @@ struct RheologyInfo {
   int field_components = 0;  ///< doubles per velocity node of that field (state() layout)
   std::string field_doc;     ///< one line for the key reference
   std::size_t bytes_per_node = 0;  ///< bytes per velocity node it holds, transient peak included
+  bool variable_viscosity =
+      false;  ///< eta varies with the flow (the reader then defaults alpha = 1)
 };
 
 /// Models are built from their parameters and the fluid's options (viscosity, mesh).

@@ -49,6 +49,7 @@ void read_fluid(JsonReader r, fluid::FluidOptions& f,
   shares_default(f);
   r.number("alpha", f.alpha, Range::closed(0.0, 1.0), "",
            "share of the viscosity in the Stokes sub-step (Eq. 28); alpha + beta = 1. Default 1 "
+           "with a viscosity that varies with the flow (carreau-yasuda) or "
            "in a scene with a body whose traction share is >= 1/2 (rigidity.coupling; the "
            "traction's drag is consistent only then), else the seed's 1/2");
   r.number("beta", f.beta, Range::closed(0.0, 1.0), "",
@@ -283,7 +284,13 @@ void read_scene(JsonReader r, SceneConfig& c) {
     read_fluid(r.object("fluid", "the suspending fluid (absent: particles alone)"), *s.fluid,
                [&](fluid::FluidOptions& f) {
                  // All of the viscosity in Eq. 28 where the traction coupling carries a body
-                 // (share >= 1/2, coupler/Scene.hpp); the seed's 1/2, 1/2 otherwise.
+                 // (share >= 1/2, coupler/Scene.hpp) or the viscosity varies with the flow (its
+                 // explicit remainder is in Eq. 28: GeneralizedNewtonianRheology.hpp); the
+                 // seed's 1/2, 1/2 otherwise.
+                 if (fluid::rheology_registry().at(f.rheology.name).info.variable_viscosity) {
+                   f.alpha = 1.0;
+                   f.beta = 0.0;
+                 }
                  if (!s.particles) return;
                  coupler::SceneOptions probe;
                  probe.fluid = f;

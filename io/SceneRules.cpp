@@ -103,6 +103,16 @@ void check_fluid_mesh(const SceneConfig& c) {
                           fmt(f.alpha + f.beta));
 }
 
+/// A viscosity that varies with the flow has its explicit remainder in Eq. 28 only.
+void check_viscosity_shares(SceneConfig& c) {
+  const auto& f = *c.scene.fluid;
+  if (fluid::rheology_registry().at(f.rheology.name).info.variable_viscosity && f.beta > 0.0)
+    c.warnings.push_back("/fluid/beta = " + fmt(f.beta) + " with the " + f.rheology.name +
+                         " rheology: its explicit remainder is in Eq. 28 only, so a steady flow "
+                         "carries a splitting error O(dt beta eta / rho) (alpha = 1, beta = 0 is "
+                         "exact at steady state)");
+}
+
 void check_bodies(SceneConfig& c) {
   const auto& p = *c.scene.particles;
   const auto& specs = p.bodies;
@@ -260,7 +270,10 @@ void check_scene_rules(SceneConfig& c) {
   if (!c.scene.fluid && !c.scene.particles)
     throw ConfigError(c.file, "", "a scene needs a 'fluid' or a 'particles' section (or both)");
   check_time(c);
-  if (c.scene.fluid) check_fluid_mesh(c);
+  if (c.scene.fluid) {
+    check_fluid_mesh(c);
+    check_viscosity_shares(c);
+  }
   if (c.scene.particles) check_bodies(c);
   check_output(c);
   c.estimated_bytes = estimate_bytes(c);

@@ -181,6 +181,21 @@ TEST(SceneConfig, PolygonBodiesInlineAndFromCsvUseTheParticlesGeometry) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(SceneConfig, VariableViscosityDefaultsAlphaToOneAndWarnsAboutBeta) {
+  const std::string cavity = R"({"name": "c", "domain": {"lx": 1, "ly": 1},
+    "time": {"end": 1, "dt": 0.01}, "fluid": {"h": 0.0625, "rheology": "carreau-yasuda",
+    "walls": {"top": {"u": 1}}}})";
+  const auto c = parse_scene(cavity, "c.json");
+  EXPECT_DOUBLE_EQ(c.scene.fluid->alpha, 1.0);
+  EXPECT_DOUBLE_EQ(c.scene.fluid->beta, 0.0);
+  EXPECT_TRUE(c.warnings.empty());
+  const auto w = parse_scene(cavity, "c.json", {"fluid.alpha=0.5", "fluid.beta=0.5"});
+  ASSERT_EQ(w.warnings.size(), 1u);
+  EXPECT_NE(w.warnings[0].find("splitting error"), std::string::npos) << w.warnings[0];
+  EXPECT_DOUBLE_EQ(parse_scene(cavity, "c.json", {"fluid.rheology=newtonian"}).scene.fluid->alpha,
+                   0.5);  // the seed's shares for a Newtonian fluid without bodies
+}
+
 TEST(SceneConfig, OverrideWithoutEqualsIsRejected) {
   EXPECT_THROW(parse_scene(kDry, "t.json", {"time.dt"}), ConfigError);
 }
