@@ -46,6 +46,20 @@ struct ParameterSpec {
   bool in_range(double x) const {
     return std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
   }
+  /// The interval in words, e.g. "> 0 and <= 1".
+  std::string range_text() const {
+    const auto num = [](double v) {
+      std::string t = std::to_string(v);
+      t.erase(t.find_last_not_of('0') + 1);
+      if (!t.empty() && t.back() == '.') t.pop_back();
+      return t;
+    };
+    std::string s;
+    if (std::isfinite(lo)) s += std::string(lo_open ? "> " : ">= ") + num(lo);
+    if (std::isfinite(hi))
+      s += (s.empty() ? "" : " and ") + std::string(hi_open ? "< " : "<= ") + num(hi);
+    return s.empty() ? "finite" : s;
+  }
 };
 
 /// Declaration helpers (the spec list of a model reads like its documentation).
@@ -199,7 +213,7 @@ inline void validate(const std::vector<ParameterSpec>& specs, const Parameters& 
           bad(spec->type == Type::integer ? "must be an integer" : "must be a number");
         const double x =
             integral ? static_cast<double>(std::get<long>(value)) : std::get<double>(value);
-        if (!spec->in_range(x)) bad("is out of its allowed range");
+        if (!spec->in_range(x)) bad("= " + std::to_string(x) + " must be " + spec->range_text());
         break;
       }
       case Type::boolean:
@@ -221,7 +235,8 @@ inline void validate(const std::vector<ParameterSpec>& specs, const Parameters& 
         if (v->size() < spec->min_size)
           bad("needs at least " + std::to_string(spec->min_size) + " numbers");
         for (double x : *v)
-          if (!spec->in_range(x)) bad("has an entry out of its allowed range");
+          if (!spec->in_range(x))
+            bad("has an entry " + std::to_string(x) + "; each must be " + spec->range_text());
         break;
       }
     }

@@ -78,7 +78,9 @@ TEST(Registry, ChecksGivenValuesAgainstTheDeclarations) {
     r.make("linear", Parameters{}.set("slope", 0.0), 0.0);
     FAIL() << "slope 0 accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("test.slope"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test.slope = 0.000000 must be > 0 and <= 10"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(r.make("linear", Parameters{}.set("times", 2.5), 0.0), std::invalid_argument);
   EXPECT_THROW(r.make("linear", Parameters{}.set("times", 9), 0.0), std::invalid_argument);
