@@ -119,15 +119,10 @@ inline ParameterSpec required(ParameterSpec spec) {
 /// A list of at least `min_size` numbers, each in [lo, hi].
 inline ParameterSpec number_list(std::string key, std::size_t min_size, double lo, double hi,
                                  std::string unit, std::string doc) {
-  ParameterSpec s;
-  s.key = std::move(key);
+  ParameterSpec s = number(std::move(key), 0.0, lo, hi, std::move(unit), std::move(doc));
   s.type = ParameterSpec::Type::number_list;
   s.default_value = std::vector<double>{};
   s.min_size = min_size;
-  s.lo = lo;
-  s.hi = hi;
-  s.unit = std::move(unit);
-  s.doc = std::move(doc);
   return s;
 }
 

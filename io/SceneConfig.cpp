@@ -281,27 +281,28 @@ void read_scene(JsonReader r, SceneConfig& c) {
     s.fluid->lx = extent[0];
     s.fluid->ly = extent[1];
     s.fluid->gravity = gravity;
-    read_fluid(r.object("fluid", "the suspending fluid (absent: particles alone)"), *s.fluid,
-               [&](fluid::FluidOptions& f) {
-                 // All of the viscosity in Eq. 28 where the traction coupling carries a body
-                 // (share >= 1/2, coupler/Scene.hpp) or the viscosity varies with the flow (its
-                 // explicit remainder is in Eq. 28: GeneralizedNewtonianRheology.hpp); the
-                 // seed's 1/2, 1/2 otherwise.
-                 if (fluid::rheology_registry().at(f.rheology.name).info.variable_viscosity) {
-                   f.alpha = 1.0;
-                   f.beta = 0.0;
-                 }
-                 if (!s.particles) return;
-                 coupler::SceneOptions probe;
-                 probe.fluid = f;
-                 probe.particles = s.particles;
-                 probe.rigidity = s.rigidity;
-                 const std::vector<double> share = coupler::traction_shares(probe);
-                 if (!share.empty() && *std::max_element(share.begin(), share.end()) >= 0.5) {
-                   f.alpha = 1.0;
-                   f.beta = 0.0;
-                 }
-               });
+    read_fluid(
+        r.object("fluid", "the suspending fluid (absent: particles alone)"), *s.fluid,
+        [&](fluid::FluidOptions& f) {
+          // All of the viscosity in Eq. 28 where the traction coupling carries a body
+          // (share >= 1/2, coupler/Scene.hpp) or the viscosity varies with the flow (its
+          // explicit remainder is in Eq. 28: GeneralizedNewtonianRheology.hpp); the
+          // seed's 1/2, 1/2 otherwise.
+          bool all_in_eq28 = fluid::rheology_registry().at(f.rheology.name).info.variable_viscosity;
+          if (s.particles) {
+            coupler::SceneOptions probe;
+            probe.fluid = f;
+            probe.particles = s.particles;
+            probe.rigidity = s.rigidity;
+            const std::vector<double> share = coupler::traction_shares(probe);
+            all_in_eq28 = all_in_eq28 ||
+                          (!share.empty() && *std::max_element(share.begin(), share.end()) >= 0.5);
+          }
+          if (all_in_eq28) {
+            f.alpha = 1.0;
+            f.beta = 0.0;
+          }
+        });
   }
   read_output(r.object("output", "what is written and how often"), c.output, s.fluid.has_value());
   r.finish();

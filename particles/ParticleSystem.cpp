@@ -8,7 +8,6 @@
 #include <cstring>
 #include <map>
 #include <stdexcept>
-#include <tuple>
 
 namespace dlm::particles {
 
