@@ -95,14 +95,18 @@ std::vector<std::string> plan_scene(const SceneOptions& o) {
   }
   if (o.particles) {
     const auto& collision = o.particles->collision.name;
-    const bool forces = particles::collision_registry().at(collision).info.has_forces;
+    const auto& info = particles::collision_registry().at(collision).info;
     const bool several = o.particles->bodies.size() > 1;
     m.push_back("collision: " + collision +
-                (forces ? (several ? " (cell-list neighbour search and walls)"
-                                   : " (one body: walls only, no neighbour search)")
-                        : " (no forces)"));
+                (info.impulses
+                     ? " (contact impulses by projected Gauss-Seidel on the contact graph)"
+                 : info.has_forces ? (several ? " (cell-list neighbour search and walls)"
+                                              : " (one body: walls only, no neighbour search)")
+                                   : " (no forces)"));
     m.push_back("integrator: " + o.particles->integrator.model.name +
-                (o.fluid ? "" : " (dry: gravity applied by the integrator)"));
+                (info.impulses ? " (not used: the nonsmooth contact steps the bodies itself)"
+                 : o.fluid     ? ""
+                               : " (dry: gravity applied by the integrator)"));
     if (o.fluid) m.push_back("rigidity: " + o.rigidity.solver + ", " + describe_coupling(o));
   }
   for (const auto& l : left_out) m.push_back("not built: " + l);

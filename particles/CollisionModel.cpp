@@ -2,6 +2,7 @@
 
 #include "particles/GlowinskiCollision.hpp"
 #include "particles/NoCollision.hpp"
+#include "particles/NonsmoothContact.hpp"
 #include "particles/SpringDashpotCollision.hpp"
 
 namespace dlm::particles {
@@ -11,6 +12,7 @@ const CollisionRegistry& collision_registry() {
                                           {
                                               glowinski_collision_entry(),
                                               spring_dashpot_collision_entry(),
+                                              nonsmooth_contact_entry(),
                                               no_collision_entry(),
                                           });
   return registry;

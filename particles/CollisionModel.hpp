@@ -20,6 +20,8 @@
 
 namespace dlm::particles {
 
+class NonsmoothContact;
+
 /// What a model may read about one contact besides its geometry.
 struct ContactInput {
   const Contact& contact;
@@ -43,11 +45,15 @@ class CollisionModel {
   virtual bool has_forces() const { return true; }
   /// Normal force magnitude f (dyn, per unit depth; > 0 repulsive) for one contact.
   virtual double normal_force(const ContactInput& input) const = 0;
+  /// A model acting by impulses on the step's velocities instead of a force law
+  /// (NonsmoothContact.hpp): the integrators hand the whole step to it. Force models: null.
+  virtual const NonsmoothContact* nonsmooth() const { return nullptr; }
 };
 
 /// What the coupler's plan needs of a model without building it.
 struct CollisionInfo {
   bool has_forces = true;  ///< false: the model never produces a force (the search is skipped)
+  bool impulses = false;   ///< true: contact by impulses (nonsmooth(); the integrator is unused)
 };
 
 using CollisionRegistry = core::Registry<CollisionModel, CollisionInfo>;

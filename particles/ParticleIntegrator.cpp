@@ -1,9 +1,13 @@
 #include "particles/ParticleIntegrator.hpp"
 
+#include "particles/CellList.hpp"
+#include "particles/ContactGeometry.hpp"
 #include "particles/CvodeIntegrator.hpp"
+#include "particles/NonsmoothContact.hpp"
 #include "particles/ParticleFailure.hpp"
 #include "particles/SubstepIntegrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <sstream>
@@ -23,7 +27,11 @@ StepResult ParticleIntegrator::step(const ParticleSystem& system, CollisionForce
   }
   StepResult out;
   forces.reset_diagnostics();
-  advance(system, forces, in, out);
+  const NonsmoothContact* impulses = forces.model().nonsmooth();
+  if (impulses)
+    advance_by_impulses(system, *impulses, in, out);
+  else
+    advance(system, forces, in, out);
 
   const double t1 = in.time + in.dt;
   const long step1 = in.step + 1;
@@ -66,6 +74,7 @@ StepResult ParticleIntegrator::step(const ParticleSystem& system, CollisionForce
       out.contacts = during;
     }
   }
+  if (impulses && n > 0) out.contacts = contact_diagnostics(system, out.x, out.theta);
   if (out.contacts.min_relative_gap < -options_.max_penetration) {
     std::vector<int> who{out.contacts.body_i};
     std::string other = "a wall";
@@ -75,12 +84,73 @@ StepResult ParticleIntegrator::step(const ParticleSystem& system, CollisionForce
     }
     std::ostringstream msg;
     msg << "penetration of " << -out.contacts.min_gap << " cm into " << other << " (more than "
-        << options_.max_penetration << " x the bounding radius): the " << name()
-        << " integrator is unstable for this contact stiffness; reduce dt, raise "
-           "integrator.substeps, soften the contact or use integrator.model = \"cvode\"";
+        << options_.max_penetration << " x the bounding radius): ";
+    if (impulses)
+      msg << "the nonsmooth contact did not keep them apart (bodies started overlapping, or the "
+             "Gauss-Seidel sweeps did not converge: raise collision.max_sweeps)";
+    else
+      msg << "the " << name()
+          << " integrator is unstable for this contact stiffness; reduce dt, raise "
+             "integrator.substeps, soften the contact or use integrator.model = \"cvode\"";
     throw ParticleFailure(who, t1, step1, msg.str());
   }
   return out;
+}
+
+void ParticleIntegrator::advance_by_impulses(const ParticleSystem& system,
+                                             const NonsmoothContact& model, const StepInput& in,
+                                             StepResult& out) {
+  // NonsmoothContact.hpp: the free mean velocity of the step from U^n (not the seed's
+  // (U^n + U^{n-1}) / 2: after an impulse U^{n-1} is the velocity before it, which the average
+  // would bring back and make the body bounce), the impulses, X^{n+1} = X^n + dt V+.
+  const double dt = in.dt;
+  Eigen::Matrix2Xd v_free = in.u;
+  v_free.colwise() += 0.5 * dt * in.external_acceleration;
+  const Eigen::VectorXd w_free = in.omega;
+  const ImpulseSolve s = model.solve(system, in.x, in.theta, v_free, w_free, dt);
+  out.x = in.x + dt * s.v;
+  out.theta = in.theta + dt * s.w;
+  out.collision_velocity_change = s.v - v_free;
+  out.collision_angular_velocity_change = s.w - w_free;
+  out.collision_acceleration = out.collision_velocity_change / dt;
+  out.collision_angular_acceleration = out.collision_angular_velocity_change / dt;
+  out.contact_sweeps = s.sweeps;
+  out.contacts_converged = s.converged;
+}
+
+ContactDiagnostics contact_diagnostics(const ParticleSystem& system, const Eigen::Matrix2Xd& x,
+                                       const Eigen::VectorXd& theta) {
+  // Every wall and every pair within touching distance of the bounding circles.
+  ContactDiagnostics d;
+  const int n = system.n_bodies();
+  const Eigen::VectorXd& radius = system.bounding_radii();
+  const double lx = system.lx(), ly = system.ly();
+  auto note = [&](const Contact& c, double r_min, int i, int j) {
+    if (c.gap <= 0.0) ++d.n_contacts;
+    if (c.gap / r_min < d.min_relative_gap) {
+      d.min_relative_gap = c.gap / r_min;
+      d.min_gap = c.gap;
+      d.body_i = i;
+      d.body_j = j;
+    }
+  };
+  CellList cells;
+  cells.build(x, lx, ly, 2.0 * system.max_bounding_radius());
+  std::vector<int> partners;
+  for (int i = 0; i < n; ++i) {
+    const Pose pi{x.col(i), theta[i]};
+    for (int w = 0; w < n_walls; ++w)
+      note(collide_wall(system.shape(i), pi, static_cast<Wall>(w), lx, ly), radius[i], i, -1 - w);
+    partners.clear();
+    cells.candidates_above(i, partners);
+    for (int j : partners) {
+      const double cut = radius[i] + radius[j];
+      if ((x.col(j) - x.col(i)).squaredNorm() > cut * cut) continue;
+      note(collide(system.shape(i), pi, system.shape(j), Pose{x.col(j), theta[j]}),
+           std::min(radius[i], radius[j]), i, j);
+    }
+  }
+  return d;
 }
 
 const IntegratorRegistry& integrator_registry() {

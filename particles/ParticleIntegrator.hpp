@@ -19,6 +19,10 @@
 /// enters through the fluid); it uses X^{n+1}, theta^{n+1}, A_c^{n+1}, alpha_c^{n+1}.
 /// Dry mode (DryDynamics): U^{n-1} = U^n, a_ext = g, and U^{n+1} = U^n + g dt + dV_c.
 ///
+/// Non-smooth contact (collision model "nonsmooth", NonsmoothContact.hpp) replaces the force
+/// integration of every integrator by one impulse solve on the step's mean velocity; then
+/// A_c^{n+1} = dV_c / dt (the velocity change of the step as a constant acceleration).
+///
 /// Failures: step() throws ParticleFailure for a non-finite result, a centre outside the box, or
 /// a contact deeper than IntegratorOptions::max_penetration x the smaller bounding radius.
 
@@ -58,7 +62,16 @@ struct StepResult {
   Eigen::VectorXd collision_angular_velocity_change;  ///< dW_c, rad/s
   ContactDiagnostics contacts;                        ///< deepest contact at X^{n+1}
   long n_force_evaluations = 0;                       ///< F_c evaluations this step
+  int contact_sweeps = 0;          ///< nonsmooth contact: Gauss-Seidel sweeps this step
+  bool contacts_converged = true;  ///< nonsmooth contact: the sweeps reached the tolerance
 };
+
+class NonsmoothContact;
+
+/// Deepest contact at (x, theta) over every wall and every pair whose bounding circles overlap
+/// (n_contacts counts the touching or overlapping ones).
+ContactDiagnostics contact_diagnostics(const ParticleSystem& system, const Eigen::Matrix2Xd& x,
+                                       const Eigen::VectorXd& theta);
 
 class ParticleIntegrator {
  public:
@@ -75,6 +88,9 @@ class ParticleIntegrator {
   /// Fills x, theta, the A_c / dV_c arrays and n_force_evaluations of out.
   virtual void advance(const ParticleSystem& system, CollisionForces& forces, const StepInput& in,
                        StepResult& out) = 0;
+  /// The step of a model acting by impulses (NonsmoothContact.hpp), for every integrator.
+  static void advance_by_impulses(const ParticleSystem& system, const NonsmoothContact& model,
+                                  const StepInput& in, StepResult& out);
 
   IntegratorOptions options_;
 };

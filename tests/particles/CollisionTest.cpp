@@ -42,14 +42,16 @@ ParticleSpec ellipse(double x, double y, double a, double b, double theta) {
 
 TEST(CollisionModel, RegistryAndFactory) {
   const auto& models = collision_registry().entries();
-  ASSERT_EQ(models.size(), 3u);
+  ASSERT_EQ(models.size(), 4u);
   EXPECT_EQ(models[0].name, "glowinski");
   EXPECT_EQ(models[1].name, "spring-dashpot");
-  EXPECT_EQ(models[2].name, "none");
+  EXPECT_EQ(models[2].name, "nonsmooth");
+  EXPECT_EQ(models[3].name, "none");
   for (const auto& m : models) {
     const auto model = make_collision_model({m.name, {}});
     EXPECT_EQ(model->name(), m.name);
     EXPECT_EQ(model->has_forces(), m.info.has_forces);
+    EXPECT_EQ(model->nonsmooth() != nullptr, m.info.impulses);
     EXPECT_FALSE(m.description.empty());
   }
   core::ModelChoice bad{"hertz", {}};
@@ -59,7 +61,8 @@ TEST(CollisionModel, RegistryAndFactory) {
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("hertz"), std::string::npos);
-    EXPECT_NE(msg.find("\"glowinski\", \"spring-dashpot\", \"none\""), std::string::npos);
+    EXPECT_NE(msg.find("\"glowinski\", \"spring-dashpot\", \"nonsmooth\", \"none\""),
+              std::string::npos);
   }
   bad.name = "spring-dashpot";
   bad.parameters.set("restitution", 1.5);
