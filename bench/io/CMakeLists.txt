@@ -1,0 +1,3 @@
+add_executable(bench_body_file bench_body_file.cpp)
+target_link_libraries(bench_body_file PRIVATE dlm_io dlm_warnings)
+add_dependencies(bench bench_body_file)
