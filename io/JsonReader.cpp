@@ -374,10 +374,14 @@ void JsonReader::finish() {
   if (!node_) return;
   for (const auto& item : node_->items()) {
     if (std::find(known_.begin(), known_.end(), item.key()) != known_.end()) continue;
-    const std::string near = closest_name(item.key(), known_);
-    fail(item.key(), "unknown key" + (near.empty() ? "; valid keys here: " + join(known_)
-                                                   : "; did you mean '" + near + "'?"));
+    fail(item.key(), unknown_key_rule(item.key(), known_));
   }
+}
+
+std::string unknown_key_rule(const std::string& key, const std::vector<std::string>& known) {
+  const std::string near = closest_name(key, known);
+  return "unknown key" +
+         (near.empty() ? "; valid keys here: " + join(known) : "; did you mean '" + near + "'?");
 }
 
 Json parse_json_object(const std::string& text, const std::string& file, const std::string& what) {

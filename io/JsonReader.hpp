@@ -151,5 +151,8 @@ class JsonReader {
 std::string format_number(double x);
 /// The name in `candidates` closest to `word` by edit distance, or "" if none is close.
 std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
+/// The rule broken by a key that no reader call names (JsonReader::finish; a body file's
+/// column): "unknown key; did you mean '<closest>'?", else the list of the valid keys.
+std::string unknown_key_rule(const std::string& key, const std::vector<std::string>& known);
 
 }  // namespace dlm::io

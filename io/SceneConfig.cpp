@@ -1,11 +1,14 @@
 #include "io/SceneConfig.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
 
 #include "coupler/Scene.hpp"
 #include "fluid/Rheology.hpp"
@@ -85,73 +88,196 @@ void read_body(JsonReader r, particles::ParticleSpec& b) {
   r.finish();
 }
 
-/// Particles from a CSV file (`id,shape,x,y,theta,radius,...,density`): every column is a key
-/// of a list element, so each row is read and checked exactly like an inline body.
+/// The keys read_body knows, every shape's parameters included: its own walk in document mode.
+std::vector<std::string> body_keys() {
+  ReadContext doc{"", true, {}, {}};
+  Json resolved = Json::object();
+  particles::ParticleSpec b;
+  read_body(JsonReader(doc, nullptr, "", &resolved), b);
+  std::vector<std::string> keys;
+  for (const auto& k : doc.docs) keys.push_back(k.path.substr(1));  // "/radius" -> "radius"
+  return keys;
+}
+
+std::string_view trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+/// The cells of one body file line, trimmed: a cell per comma, plus one (no quoting).
+void split_cells(std::string_view line, std::vector<std::string_view>& cells) {
+  cells.clear();
+  for (std::size_t at = 0;;) {
+    const std::size_t comma = line.find(',', at);
+    cells.push_back(trim(line.substr(at, comma == std::string_view::npos ? comma : comma - at)));
+    if (comma == std::string_view::npos) return;
+    at = comma + 1;
+  }
+}
+
+/// True if the whole of `s` is one number (a leading '+' allowed), stored in `x`.
+bool parse_number(std::string_view s, double& x) {
+  if (s.size() > 1 && s[0] == '+' && s[1] != '-') s.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  return !s.empty() && ec == std::errc() && end == s.data() + s.size();
+}
+
+std::string body_file_path(int line, std::string_view column) {
+  return "line " + std::to_string(line) + "/" + std::string(column);
+}
+
+/// A body file's header (line 1), checked: it names only read_body's keys and `id`, each once,
+/// including x and y, and, if it has no shape column, every parameter of the default shape.
+struct BodyFileHeader {
+  /// A shape whose rows the file cannot describe: its first parameter without a column.
+  struct Gap {
+    std::string shape, column, rule;
+  };
+  std::vector<std::string> columns;
+  int id = -1, shape = -1;  ///< index of the id and shape columns, -1 if absent
+  std::vector<Gap> gaps;
+
+  BodyFileHeader(const std::string& file, const std::vector<std::string_view>& cells)
+      : columns(cells.begin(), cells.end()) {
+    std::vector<std::string> known = body_keys();
+    known.insert(known.begin(), "id");
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const std::string& c = columns[k];
+      if (c.empty())
+        throw ConfigError(file, body_file_path(1, "column " + std::to_string(k + 1)),
+                          "empty column name");
+      if (std::find(columns.begin(), columns.begin() + k, c) != columns.begin() + k)
+        throw ConfigError(file, body_file_path(1, c), "column '" + c + "' appears twice");
+      if (std::find(known.begin(), known.end(), c) == known.end())
+        throw ConfigError(file, body_file_path(1, c), unknown_key_rule(c, known));
+    }
+    id = index("id");
+    shape = index("shape");
+    // A forgotten column would place or size every body by the inline default.
+    const std::string rule = "a body file gives each body's x, y and every parameter of its shape";
+    for (const char* key : {"x", "y"})
+      if (index(key) < 0)
+        throw ConfigError(file, body_file_path(1, key),
+                          "missing column '" + std::string(key) + "': " + rule);
+    for (const auto& e : particles::shape_registry().entries()) {
+      std::string first, all;
+      for (const auto& p : e.parameters) {
+        if (first.empty() && index(p.key) < 0) first = p.key;
+        all += (all.empty() ? "" : ", ") + p.key;
+      }
+      if (!first.empty())
+        gaps.push_back(
+            {e.name, first,
+             "missing column '" + first + "': " + rule + " (" + e.name + ": " + all + ")"});
+    }
+    if (shape < 0)  // every body has the default shape, as inline
+      if (const Gap* g = gap(particles::ParticleSpec{}.shape.name))
+        throw ConfigError(file, body_file_path(1, g->column), g->rule);
+  }
+  int index(const std::string& key) const {
+    const auto it = std::find(columns.begin(), columns.end(), key);
+    return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+  }
+  /// The gap of `shape_name`, or nullptr (none, or an unknown name: read_body lists the valid).
+  const Gap* gap(std::string_view shape_name) const {
+    for (const auto& g : gaps)
+      if (g.shape == shape_name) return &g;
+    return nullptr;
+  }
+};
+
+/// Particles from a CSV body file (`id,shape,x,y,theta,radius,...,density`): every column is a
+/// key of read_body, so each row is read and checked exactly like an inline body. A file adds
+/// rules, each error naming the file and "line N/column": the header's (BodyFileHeader); a cell
+/// per header column in every row; each row's shape has all its parameters as columns; ids, if
+/// the file has the column, are unique non-empty labels (the bodies' ids are the row order).
+/// Blank lines are skipped.
 void read_body_file(JsonReader& r, const std::string& name, const std::string& scene_file,
                     std::vector<particles::ParticleSpec>& bodies) {
   namespace fs = std::filesystem;
-  const fs::path p = fs::path(scene_file).parent_path() / name;
-  std::ifstream in(p);
-  if (!in) r.fail("file", "cannot read particle file '" + p.string() + "'");
-  std::string line;
-  if (!std::getline(in, line)) r.fail("file", "particle file '" + p.string() + "' is empty");
-  std::vector<std::string> cols;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cols.push_back(c.substr(0, c.find_last_not_of(" \r") + 1));
-  }
-  ReadContext ctx{p.string(), false, {}, {}};
-  int line_no = 1;
-  while (std::getline(in, line)) {
+  const std::string file = (fs::path(scene_file).parent_path() / name).string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) r.fail("file", "cannot read particle file '" + file + "'");
+  std::stringstream whole;
+  whole << in.rdbuf();
+  const std::string text = whole.str();
+  std::size_t pos = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // UTF-8 BOM (spreadsheets)
+  int line_no = 0;
+  std::string_view line;
+  const auto next_line = [&] {
+    if (pos >= text.size()) return false;
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    line = std::string_view(text).substr(pos, end - pos);
+    pos = end + 1;
     ++line_no;
-    if (line.find_first_not_of(" \r") == std::string::npos) continue;
-    std::stringstream ss(line);
-    std::string cell;
+    return true;
+  };
+  std::vector<std::string_view> cells;
+  if (!next_line()) r.fail("file", "particle file '" + file + "' is empty");
+  split_cells(line, cells);
+  const BodyFileHeader header(file, cells);
+  const auto& cols = header.columns;
+
+  ReadContext ctx{file, false, {}, {}};
+  std::unordered_map<std::string, int> id_lines;  // id -> the line it is on
+  while (next_line()) {
+    if (trim(line).empty()) continue;
+    split_cells(line, cells);
+    const auto at = [&](std::string_view column) { return body_file_path(line_no, column); };
+    const std::string counts = std::to_string(cells.size()) + " cells for the " +
+                               std::to_string(cols.size()) + " header columns";
+    if (cells.size() < cols.size())
+      throw ConfigError(file, at(cols[cells.size()]), "short row: " + counts);
+    if (cells.size() > cols.size())
+      throw ConfigError(file, at("column " + std::to_string(cols.size() + 1)),
+                        "long row: " + counts);
+    if (header.id >= 0) {
+      const std::string_view id = cells[header.id];
+      if (id.empty())
+        throw ConfigError(file, at("id"),
+                          "empty id: in a file with an id column every body has a unique label");
+      const auto [it, fresh] = id_lines.emplace(id, line_no);
+      if (!fresh)
+        throw ConfigError(file, at("id"),
+                          "id '" + it->first + "' is also on line " + std::to_string(it->second) +
+                              ": ids must be unique");
+    }
+    if (header.shape >= 0)
+      if (const auto* g = header.gap(cells[header.shape]))
+        throw ConfigError(file, at("shape"), g->rule);
     Json row = Json::object();
-    for (std::size_t k = 0; std::getline(ss, cell, ','); ++k) {
-      cell = cell.substr(0, cell.find_last_not_of(" \r") + 1);
-      if (k >= cols.size())
-        throw ConfigError(p.string(), "line " + std::to_string(line_no),
-                          "more cells than header columns");
-      if (cols[k] == "id") continue;  // ids are the row order; the column is for humans
-      if (cols[k] == "shape") {
-        row[cols[k]] = cell;
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      const std::string_view cell = cells[k];
+      if (static_cast<int>(k) == header.id) continue;  // a label; the ids are the row order
+      if (static_cast<int>(k) == header.shape) {
+        row[cols[k]] = std::string(cell);
         continue;
       }
+      const auto not_a_number = [&](std::string_view item, const std::string& entry) {
+        return ConfigError(file, at(cols[k]),
+                           item.empty()
+                               ? "empty cell: a number is needed"
+                               : "'" + std::string(item) + "'" + entry + " is not a number");
+      };
       // A list of numbers (polygon vertices) is one cell of numbers separated by spaces.
-      std::stringstream words(cell);
-      std::vector<std::string> items;
-      for (std::string w; words >> w;) items.push_back(w);
-      if (items.size() > 1) {
+      if (cell.find_first_of(" \t") != std::string_view::npos) {
         Json list = Json::array();
-        for (std::size_t q = 0; q < items.size(); ++q) {
-          std::size_t used_q = 0;
-          double xq = 0.0;
-          try {
-            xq = std::stod(items[q], &used_q);
-          } catch (const std::exception&) {
-            used_q = 0;
-          }
-          if (used_q == 0 || used_q != items[q].size())
-            throw ConfigError(
-                p.string(), "line " + std::to_string(line_no) + "/" + cols[k],
-                "'" + items[q] + "' (entry " + std::to_string(q) + ") is not a number");
-          list.push_back(xq);
+        std::size_t q = 0;
+        for (std::size_t b = cell.find_first_not_of(" \t"); b != std::string_view::npos;
+             b = cell.find_first_not_of(" \t", b), ++q) {
+          const std::string_view item = cell.substr(b, cell.find_first_of(" \t", b) - b);
+          double x = 0.0;
+          if (!parse_number(item, x))
+            throw not_a_number(item, " (entry " + std::to_string(q) + ")");
+          list.push_back(x);
+          b += item.size();
         }
         row[cols[k]] = list;
         continue;
       }
       double x = 0.0;
-      std::size_t used = 0;
-      try {
-        x = std::stod(cell, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != cell.size())
-        throw ConfigError(p.string(), "line " + std::to_string(line_no) + "/" + cols[k],
-                          "'" + cell + "' is not a number");
+      if (!parse_number(cell, x)) throw not_a_number(cell, "");
       row[cols[k]] = x;
     }
     Json resolved = Json::object();
@@ -159,7 +285,7 @@ void read_body_file(JsonReader& r, const std::string& name, const std::string& s
     read_body(JsonReader(ctx, &row, "line " + std::to_string(line_no), &resolved), b);
     bodies.push_back(b);
   }
-  for (const auto& w : ctx.warnings) r.context().warnings.push_back(p.string() + ": " + w);
+  for (const auto& w : ctx.warnings) r.context().warnings.push_back(file + ": " + w);
 }
 
 void read_particles(JsonReader r, particles::ParticleOptions& p, const std::string& scene_file,

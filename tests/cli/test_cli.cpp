@@ -215,6 +215,26 @@ TEST_F(Cli, EllipseWithoutAxes) {
   expect_refused(write(kBase), "/particles/list/0", "an ellipse needs semi_major > 0",
                  "--set particles.list.0.shape=ellipse");
 }
+TEST_F(Cli, BadBodyFileIsRefusedByCheckAndRun) {
+  // The bodies of kBase in a body file, the second with the first one's id.
+  const std::string scene = write(replace(kBase,
+                                          R"("list": [{"x": 1.0, "y": 7.2, "radius": 0.1}, )"
+                                          R"({"x": 1.0, "y": 6.8, "radius": 0.1}])",
+                                          R"("file": "bodies.csv")"));
+  const std::string body_file =
+      write("id,x,y,radius\n0,1.0,7.2,0.1\n0,1.0,6.8,0.1\n", "bodies.csv");
+  const std::string message =
+      "error: " + body_file + ": line 3/id: id '0' is also on line 2: ids must be unique";
+  const fs::path out = dir_ / "out";
+  for (const std::string command : {"check ", "run "}) {
+    const Result r = run(command + scene + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << command << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << command << r.output;
+    EXPECT_FALSE(fs::exists(out)) << command << "wrote something for a refused scene";
+  }
+  write("id,x,y,radius\n0,1.0,7.2,0.1\n1,1.0,6.8,0.1\n", "bodies.csv");
+  EXPECT_EQ(run("check " + scene).code, 0);  // the same file with distinct ids
+}
 TEST_F(Cli, UnknownModelName) {
   expect_refused_text(replace(kBase, "\"model\": \"glowinski\"", "\"model\": \"glowinsky\""),
                       "/particles/collision/model",
