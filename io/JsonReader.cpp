@@ -58,7 +58,9 @@ std::string join(const std::vector<std::string>& names) {
   return s;
 }
 
-std::string choice_names(const std::vector<Choice>& choices) {
+/// The quoted names of a list of Choice or ModelEntry.
+template <class Named>
+std::string choice_names(const std::vector<Named>& choices) {
   std::vector<std::string> names;
   for (const auto& c : choices) names.push_back("'" + c.name + "'");
   return join(names);
@@ -66,6 +68,11 @@ std::string choice_names(const std::vector<Choice>& choices) {
 
 std::string json_type(const Json& j) {
   return j.type_name();
+}
+
+/// A key's default and rule as its KeyDoc shows them (JsonReader::find).
+std::pair<std::string, std::string> docs(std::string default_value, std::string rule) {
+  return {std::move(default_value), std::move(rule)};
 }
 
 }  // namespace
@@ -85,6 +92,7 @@ std::string closest_name(const std::string& word, const std::vector<std::string>
 
 JsonReader::JsonReader(ReadContext& ctx, const Json* node, std::string path, Json* resolved)
     : ctx_(ctx), node_(node), path_(std::move(path)), resolved_(resolved) {
+  known_.reserve(16);  // the keys of one object: one allocation (a body file reads per row)
   if (node_ && !node_->is_object())
     throw ConfigError(ctx_.file, path_, "must be an object, got " + json_type(*node_));
 }
@@ -97,11 +105,14 @@ void JsonReader::fail(const std::string& key, const std::string& rule) const {
   throw ConfigError(ctx_.file, key.empty() ? path_ : path_of(key), rule);
 }
 
-const Json* JsonReader::find(const char* key, const char* type, const std::string& unit,
-                             const std::string& default_value, const std::string& rule,
-                             const char* doc) {
+template <class DefaultAndRule>
+const Json* JsonReader::find(const char* key, const char* type, const char* unit,
+                             DefaultAndRule&& default_and_rule, const char* doc) {
   known_.emplace_back(key);
-  if (ctx_.document) ctx_.docs.push_back({path_of(key), type, unit, default_value, rule, doc});
+  if (ctx_.document) {
+    auto [default_value, rule] = default_and_rule();
+    ctx_.docs.push_back({path_of(key), type, unit, std::move(default_value), std::move(rule), doc});
+  }
   if (!node_) return nullptr;
   const auto it = node_->find(key);
   return it == node_->end() ? nullptr : &*it;
@@ -109,7 +120,8 @@ const Json* JsonReader::find(const char* key, const char* type, const std::strin
 
 void JsonReader::number(const char* key, double& value, const Range& range, const char* unit,
                         const char* doc) {
-  if (const Json* j = find(key, "number", unit, format_number(value), range.describe(), doc)) {
+  const auto defaults = [&] { return docs(format_number(value), range.describe()); };
+  if (const Json* j = find(key, "number", unit, defaults, doc)) {
     if (!j->is_number()) fail(key, "must be a number, got " + json_type(*j));
     const double x = j->get<double>();
     if (!range.contains(x))
@@ -121,7 +133,8 @@ void JsonReader::number(const char* key, double& value, const Range& range, cons
 
 void JsonReader::integer(const char* key, int& value, int lo, int hi, const char* doc) {
   const std::string rule = "integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  if (const Json* j = find(key, "integer", "", std::to_string(value), rule, doc)) {
+  const auto defaults = [&] { return docs(std::to_string(value), rule); };
+  if (const Json* j = find(key, "integer", "", defaults, doc)) {
     if (!j->is_number_integer())
       fail(key, "must be an integer, got " + json_type(*j) + " " + j->dump());
     const auto x = j->get<long long>();
@@ -132,7 +145,8 @@ void JsonReader::integer(const char* key, int& value, int lo, int hi, const char
 }
 
 void JsonReader::text(const char* key, std::string& value, const char* doc) {
-  if (const Json* j = find(key, "string", "", "\"" + value + "\"", "", doc)) {
+  const auto defaults = [&] { return docs("\"" + value + "\"", ""); };
+  if (const Json* j = find(key, "string", "", defaults, doc)) {
     if (!j->is_string()) fail(key, "must be a string, got " + json_type(*j));
     value = j->get<std::string>();
   }
@@ -140,7 +154,8 @@ void JsonReader::text(const char* key, std::string& value, const char* doc) {
 }
 
 void JsonReader::boolean(const char* key, bool& value, const char* doc) {
-  if (const Json* j = find(key, "boolean", "", value ? "true" : "false", "true or false", doc)) {
+  const auto defaults = [&] { return docs(value ? "true" : "false", "true or false"); };
+  if (const Json* j = find(key, "boolean", "", defaults, doc)) {
     if (!j->is_boolean()) fail(key, "must be true or false, got " + json_type(*j));
     value = j->get<bool>();
   }
@@ -149,12 +164,20 @@ void JsonReader::boolean(const char* key, bool& value, const char* doc) {
 
 void JsonReader::choice(const char* key, std::string& value, const std::vector<Choice>& choices,
                         const char* doc) {
-  if (const Json* j =
-          find(key, "string", "", "\"" + value + "\"", "one of " + choice_names(choices), doc)) {
+  choose(key, value, choices, doc);
+}
+
+template <class Named>
+void JsonReader::choose(const char* key, std::string& value, const std::vector<Named>& choices,
+                        const char* doc) {
+  const auto defaults = [&] {
+    return docs("\"" + value + "\"", "one of " + choice_names(choices));
+  };
+  if (const Json* j = find(key, "string", "", defaults, doc)) {
     if (!j->is_string()) fail(key, "must be a string, got " + json_type(*j));
-    const auto s = j->get<std::string>();
+    const auto& s = j->get_ref<const std::string&>();
     const bool ok =
-        std::any_of(choices.begin(), choices.end(), [&](const Choice& c) { return c.name == s; });
+        std::any_of(choices.begin(), choices.end(), [&](const Named& c) { return c.name == s; });
     if (!ok) fail(key, "unknown value '" + s + "'; valid: " + choice_names(choices));
     value = s;
   }
@@ -163,10 +186,12 @@ void JsonReader::choice(const char* key, std::string& value, const std::vector<C
 
 void JsonReader::choice_list(const char* key, std::vector<std::string>& value,
                              const std::vector<Choice>& choices, const char* doc) {
-  std::string def;
-  for (const auto& v : value) def += (def.empty() ? "" : ", ") + ("\"" + v + "\"");
-  if (const Json* j = find(key, "array of strings", "", "[" + def + "]",
-                           "each one of " + choice_names(choices), doc)) {
+  const auto defaults = [&] {
+    std::string def;
+    for (const auto& v : value) def += (def.empty() ? "" : ", ") + ("\"" + v + "\"");
+    return docs("[" + def + "]", "each one of " + choice_names(choices));
+  };
+  if (const Json* j = find(key, "array of strings", "", defaults, doc)) {
     if (!j->is_array()) fail(key, "must be an array of strings, got " + json_type(*j));
     std::vector<std::string> out;
     for (std::size_t i = 0; i < j->size(); ++i) {
@@ -198,8 +223,11 @@ double JsonReader::list_entry(const char* key, const Json& array, std::size_t i,
 
 void JsonReader::vec2(const char* key, std::array<double, 2>& value, const Range& range,
                       const char* unit, const char* doc) {
-  const std::string def = "[" + format_number(value[0]) + ", " + format_number(value[1]) + "]";
-  if (const Json* j = find(key, "[number, number]", unit, def, "each " + range.describe(), doc)) {
+  const auto defaults = [&] {
+    return docs("[" + format_number(value[0]) + ", " + format_number(value[1]) + "]",
+                "each " + range.describe());
+  };
+  if (const Json* j = find(key, "[number, number]", unit, defaults, doc)) {
     if (!j->is_array() || j->size() != 2)
       fail(key, "must be an array of two numbers, got " + j->dump());
     for (std::size_t i = 0; i < 2; ++i) value[i] = list_entry(key, *j, i, range);
@@ -209,14 +237,18 @@ void JsonReader::vec2(const char* key, std::array<double, 2>& value, const Range
 
 void JsonReader::number_list(const char* key, std::vector<double>& value, std::size_t min_size,
                              const Range& range, const char* unit, const char* doc) {
-  std::string def;
-  for (double x : value) def += (def.empty() ? "" : ", ") + format_number(x);
-  const std::string rule =
-      "at least " + std::to_string(min_size) + " numbers, each " + range.describe();
-  if (const Json* j = find(key, "array of numbers", unit, "[" + def + "]", rule, doc)) {
+  const auto rule = [&] {
+    return "at least " + std::to_string(min_size) + " numbers, each " + range.describe();
+  };
+  const auto defaults = [&] {
+    std::string def;
+    for (double x : value) def += (def.empty() ? "" : ", ") + format_number(x);
+    return docs("[" + def + "]", rule());
+  };
+  if (const Json* j = find(key, "array of numbers", unit, defaults, doc)) {
     if (!j->is_array()) fail(key, "must be an array of numbers, got " + json_type(*j));
     if (j->size() < min_size)
-      fail(key, "needs " + rule + " (got " + std::to_string(j->size()) + ")");
+      fail(key, "needs " + rule() + " (got " + std::to_string(j->size()) + ")");
     std::vector<double> out;
     for (std::size_t i = 0; i < j->size(); ++i) out.push_back(list_entry(key, *j, i, range));
     value = out;
@@ -286,9 +318,7 @@ void JsonReader::parameter(const core::ParameterSpec& spec, core::Parameters& va
 
 void JsonReader::model(const char* key, core::ModelChoice& choice_value,
                        const std::vector<ModelEntry>& entries, const char* doc) {
-  std::vector<Choice> choices;
-  for (const auto& e : entries) choices.push_back({e.name, e.description});
-  choice(key, choice_value.name, choices, doc);
+  choose(key, choice_value.name, entries, doc);
   const ModelEntry* chosen = nullptr;
   for (const auto& e : entries)
     if (e.name == choice_value.name) chosen = &e;
@@ -311,9 +341,9 @@ void JsonReader::model(const char* key, core::ModelChoice& choice_value,
   for (const auto& s : *chosen->parameters) {
     if (choice_value.parameters.has(s.key))
       read.set(s.key, choice_value.parameters.values().at(s.key));
-    parameter(s, read, ctx_.document ? declared_by_names(s.key) + ": " + s.doc : s.doc);
+    parameter(s, read, ctx_.document ? declared_by_names(s.key) + ": " + s.doc : std::string());
   }
-  choice_value.parameters = read;
+  choice_value.parameters = std::move(read);
   std::vector<std::string> seen;
   for (const auto& e : entries) {
     if (&e == chosen) continue;
@@ -336,7 +366,8 @@ void JsonReader::model(const char* key, core::ModelChoice& choice_value,
 }
 
 JsonReader JsonReader::object(const char* key, const char* doc) {
-  const Json* j = find(key, "object", "", "", "", doc);
+  const Json* j = find(
+      key, "object", "", [] { return docs("", ""); }, doc);
   if (j && !j->is_object()) fail(key, "must be an object, got " + json_type(*j));
   (*resolved_)[key] = Json::object();
   return JsonReader(ctx_, j, path_of(key), &(*resolved_)[key]);

@@ -116,6 +116,7 @@ class JsonReader {
   void model(const char* key, core::ModelChoice& choice, const std::vector<ModelEntry>& entries,
              const char* doc);
   /// One declared parameter: read into `values` (default: its value there, else the spec's).
+  /// `doc` is its meaning in the key reference (document mode only).
   void parameter(const core::ParameterSpec& spec, core::Parameters& values, const std::string& doc);
 
   /// A nested object; an absent one reads as {} (all defaults).
@@ -134,10 +135,18 @@ class JsonReader {
   ReadContext& context() { return ctx_; }
 
  private:
+  /// choice() among any named list (Choice, ModelEntry): no copy of the names per call.
+  template <class Named>
+  void choose(const char* key, std::string& value, const std::vector<Named>& choices,
+              const char* doc);
   /// Entry i of the array `array` at `key`: a number in `range`, else fail() at key/i.
   double list_entry(const char* key, const Json& array, std::size_t i, const Range& range) const;
-  const Json* find(const char* key, const char* type, const std::string& unit,
-                   const std::string& default_value, const std::string& rule, const char* doc);
+  /// The node of `key` (nullptr if absent), now a known key. Document mode records its KeyDoc,
+  /// its default and rule from `default_and_rule()` (a pair of strings), called only then: a
+  /// read builds no documentation (a body file reads each of its rows through these calls).
+  template <class DefaultAndRule>
+  const Json* find(const char* key, const char* type, const char* unit,
+                   DefaultAndRule&& default_and_rule, const char* doc);
 
   ReadContext& ctx_;
   const Json* node_;

@@ -77,7 +77,8 @@ void read_fluid(JsonReader r, fluid::FluidOptions& f,
 }
 
 void read_body(JsonReader r, particles::ParticleSpec& b) {
-  r.model("shape", b.shape, model_entries(particles::shape_registry()), "body shape");
+  static const std::vector<ModelEntry> shapes = model_entries(particles::shape_registry());
+  r.model("shape", b.shape, shapes, "body shape");
   r.number("x", b.x, Range::any(kMaxLength), "cm", "centre, x");
   r.number("y", b.y, Range::any(kMaxLength), "cm", "centre, y");
   r.number("theta", b.theta, Range::any(1e3), "rad", "angle of the body frame (counter-clockwise)");
@@ -219,8 +220,21 @@ void read_body_file(JsonReader& r, const std::string& name, const std::string& s
   const BodyFileHeader header(file, cells);
   const auto& cols = header.columns;
 
+  // One row object for all rows, its values overwritten in place (a list cell keeps its
+  // array): with JsonReader building no documentation while reading, 100,000 rows read in
+  // about 0.15 s instead of 0.6 s (bench/io/bench_body_file).
+  Json row = Json::object();
+  for (std::size_t k = 0; k < cols.size(); ++k)
+    if (static_cast<int>(k) != header.id) row[cols[k]] = nullptr;
+  std::vector<Json*> cell_value(cols.size(), nullptr);  // stable: row gets no more keys
+  for (std::size_t k = 0; k < cols.size(); ++k)
+    if (static_cast<int>(k) != header.id) cell_value[k] = &row[cols[k]];
+  Json resolved = Json::object();  // scratch: a file's bodies are not in the resolved scene
   ReadContext ctx{file, false, {}, {}};
   std::unordered_map<std::string, int> id_lines;  // id -> the line it is on
+  const auto n_lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  bodies.reserve(bodies.size() + n_lines);
+  if (header.id >= 0) id_lines.reserve(n_lines);
   while (next_line()) {
     if (trim(line).empty()) continue;
     split_cells(line, cells);
@@ -246,12 +260,13 @@ void read_body_file(JsonReader& r, const std::string& name, const std::string& s
     if (header.shape >= 0)
       if (const auto* g = header.gap(cells[header.shape]))
         throw ConfigError(file, at("shape"), g->rule);
-    Json row = Json::object();
     for (std::size_t k = 0; k < cols.size(); ++k) {
       const std::string_view cell = cells[k];
       if (static_cast<int>(k) == header.id) continue;  // a label; the ids are the row order
+      Json& value = *cell_value[k];
       if (static_cast<int>(k) == header.shape) {
-        row[cols[k]] = std::string(cell);
+        if (!value.is_string()) value = std::string();
+        value.get_ref<std::string&>().assign(cell);
         continue;
       }
       const auto not_a_number = [&](std::string_view item, const std::string& entry) {
@@ -262,7 +277,9 @@ void read_body_file(JsonReader& r, const std::string& name, const std::string& s
       };
       // A list of numbers (polygon vertices) is one cell of numbers separated by spaces.
       if (cell.find_first_of(" \t") != std::string_view::npos) {
-        Json list = Json::array();
+        if (!value.is_array()) value = Json::array();
+        auto& list = value.get_ref<Json::array_t&>();
+        list.clear();
         std::size_t q = 0;
         for (std::size_t b = cell.find_first_not_of(" \t"); b != std::string_view::npos;
              b = cell.find_first_not_of(" \t", b), ++q) {
@@ -270,20 +287,18 @@ void read_body_file(JsonReader& r, const std::string& name, const std::string& s
           double x = 0.0;
           if (!parse_number(item, x))
             throw not_a_number(item, " (entry " + std::to_string(q) + ")");
-          list.push_back(x);
+          list.emplace_back(x);
           b += item.size();
         }
-        row[cols[k]] = list;
         continue;
       }
       double x = 0.0;
       if (!parse_number(cell, x)) throw not_a_number(cell, "");
-      row[cols[k]] = x;
+      value = x;
     }
-    Json resolved = Json::object();
     particles::ParticleSpec b;
     read_body(JsonReader(ctx, &row, "line " + std::to_string(line_no), &resolved), b);
-    bodies.push_back(b);
+    bodies.push_back(std::move(b));
   }
   for (const auto& w : ctx.warnings) r.context().warnings.push_back(file + ": " + w);
 }
