@@ -314,7 +314,10 @@ void read_particles(JsonReader r, particles::ParticleOptions& p, const std::stri
     if (!r.context().document) p.bodies.push_back(b);
   }
   std::string file;
-  r.text("file", file, "CSV file of bodies, relative to the scene (header: the list keys)");
+  r.text("file", file,
+         "CSV file of bodies, relative to the scene: a header of list keys, x, y and every "
+         "parameter of each body's shape among them, optionally id (unique labels); a cell per "
+         "column in every row");
   if (!file.empty()) {
     if (n > 0) r.fail("file", "give the bodies either inline in 'list' or in 'file', not both");
     read_body_file(r, file, scene_file, p.bodies);
