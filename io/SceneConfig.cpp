@@ -239,13 +239,15 @@ void read_body_file(JsonReader& r, const std::string& name, const std::string& s
     if (trim(line).empty()) continue;
     split_cells(line, cells);
     const auto at = [&](std::string_view column) { return body_file_path(line_no, column); };
-    const std::string counts = std::to_string(cells.size()) + " cells for the " +
-                               std::to_string(cols.size()) + " header columns";
+    const auto counts = [&] {
+      return std::to_string(cells.size()) + " cells for the " + std::to_string(cols.size()) +
+             " header columns";
+    };
     if (cells.size() < cols.size())
-      throw ConfigError(file, at(cols[cells.size()]), "short row: " + counts);
+      throw ConfigError(file, at(cols[cells.size()]), "short row: " + counts());
     if (cells.size() > cols.size())
       throw ConfigError(file, at("column " + std::to_string(cols.size() + 1)),
-                        "long row: " + counts);
+                        "long row: " + counts());
     if (header.id >= 0) {
       const std::string_view id = cells[header.id];
       if (id.empty())
@@ -281,14 +283,14 @@ void read_body_file(JsonReader& r, const std::string& name, const std::string& s
         auto& list = value.get_ref<Json::array_t&>();
         list.clear();
         std::size_t q = 0;
-        for (std::size_t b = cell.find_first_not_of(" \t"); b != std::string_view::npos;
-             b = cell.find_first_not_of(" \t", b), ++q) {
-          const std::string_view item = cell.substr(b, cell.find_first_of(" \t", b) - b);
+        for (std::size_t from = cell.find_first_not_of(" \t"); from != std::string_view::npos;
+             from = cell.find_first_not_of(" \t", from), ++q) {
+          const std::string_view item = cell.substr(from, cell.find_first_of(" \t", from) - from);
           double x = 0.0;
           if (!parse_number(item, x))
             throw not_a_number(item, " (entry " + std::to_string(q) + ")");
           list.emplace_back(x);
-          b += item.size();
+          from += item.size();
         }
         continue;
       }
