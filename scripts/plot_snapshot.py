@@ -62,7 +62,18 @@ def main():
             rows.setdefault(float(r["t"]), []).append(r)
     out_times = sorted(rows)
     wanted = [float(s) for s in a.times.split(",")] if a.times else [out_times[0], out_times[-1]]
-    bodies = scene["particles"]["list"]
+    if "list" in scene["particles"]:
+        bodies = scene["particles"]["list"]
+    else:  # a body file (particles.file), relative to the scene file
+        if not a.scene:
+            raise SystemExit("plot_snapshot: bodies from particles.file: give --scene SCENE.json")
+        path = os.path.join(os.path.dirname(a.scene), scene["particles"]["file"])
+        with open(path) as f:
+            bodies = [{k: v if k == "shape" else [float(w) for w in v.split()] if k == "vertices"
+                       else float(v) for k, v in r.items() if k != "id"}
+                      for r in csv.DictReader(f)]
+        for b in bodies:
+            b.setdefault("shape", "disk")
     h5 = h5py.File(os.path.join(a.run, "fields.h5"), "r")
     nodes = h5["/mesh/velocity/nodes"][()]
     tri = mtri.Triangulation(nodes[:, 0], nodes[:, 1], h5["/mesh/velocity/triangles"][()])
