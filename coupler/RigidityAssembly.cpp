@@ -56,7 +56,9 @@ RigidityProblem assemble_rigidity_problem(const std::vector<RigidBodyInput>& bod
     b.r = rigid_modes(bi.nodes, bi.centre);
     b.area = Eigen::VectorXd::Ones(b.n_nodes).dot(b.w * Eigen::VectorXd::Ones(b.n_nodes));
     const double drho = bi.density - f.density;
-    b.delta_rho_over_dt = drho / f.dt;
+    b.delta_rho_over_dt = (drho + bi.virtual_density) / f.dt;
+    const double vm = bi.virtual_density / f.dt;
+    const Eigen::Vector3d& dxi = bi.previous_change;
     const Eigen::Index n = b.n_nodes;
     for (Eigen::Index i = 0; i < n; ++i) {
       // A_c + alpha_c x r (Eq. 27, rigid collision acceleration field)
@@ -65,10 +67,12 @@ RigidityProblem assemble_rigidity_problem(const std::vector<RigidBodyInput>& bod
       const double acy = bi.collision_acc.y() + bi.collision_ang_acc * rx;
       const double cx = bi.convective.size() ? bi.convective[i] : 0.0;
       const double cy = bi.convective.size() ? bi.convective[n + i] : 0.0;
+      // Virtual mass: its part of E Pi u^n above, plus the last step's change (U^n - U^{n-1}).
+      const double vx = vm * (dxi[0] - dxi[2] * ry), vy = vm * (dxi[1] + dxi[2] * rx);
       load[offset + i] = b.delta_rho_over_dt * pu_old_x[offset + i] - drho * (cx - f.gravity.x()) +
-                         bi.density * acx;
+                         bi.density * acx + vx;
       load[np + offset + i] = b.delta_rho_over_dt * pu_old_y[offset + i] -
-                              drho * (cy - f.gravity.y()) + bi.density * acy;
+                              drho * (cy - f.gravity.y()) + bi.density * acy + vy;
     }
     // Apply W per body, in place; less what the viscous sub-steps applied.
     Eigen::VectorXd lx = b.w * load.segment(offset, n), ly = b.w * load.segment(np + offset, n);

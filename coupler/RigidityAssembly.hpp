@@ -35,6 +35,10 @@ struct RigidBodyInput {
   /// 2n, f_a at the nodes (component-blocked, dyn/cm): the force the viscous sub-steps applied
   /// to the fluid this step; empty: 0.
   Eigen::VectorXd applied_force;
+  /// Virtual mass density alpha rho_f added to both sides of Eq. 30 (Schwarz, Kempe & Froehlich
+  /// 2015): LHS (U^{n+1} - U^n), RHS the previous step's (U^n - U^{n-1}); 0: none.
+  double virtual_density = 0.0;
+  Eigen::Vector3d previous_change{0.0, 0.0, 0.0};  ///< (U, V, omega)^n - (U, V, omega)^{n-1}
 };
 
 /// The fluid side, global nodal vectors (one entry per velocity node).

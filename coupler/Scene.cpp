@@ -266,6 +266,8 @@ void Scene::move_particles() {
   particles_->angles() = r.theta;
   collision_acc_ = r.collision_acceleration;
   collision_ang_acc_ = r.collision_angular_acceleration;
+  u_prev2_ = u_prev_;
+  omega_prev2_ = omega_prev_;
   u_prev_ = u_n;
   omega_prev_ = omega_n;
 }
@@ -376,6 +378,11 @@ void Scene::rigidity_step() {
       b.convective[n + p] = u * gv.x() + v * gv.y();
     }
     if (traction_) b.applied_force = excess_traction(k, b.nodes);  // at X^{n+1}
+    if (b.density < options_.fluid->density && options_.rigidity.virtual_mass > 0.0) {
+      // Virtual mass (Scene.hpp): at the call u_prev_ holds U^n, u_prev2_ U^{n-1}.
+      b.virtual_density = options_.rigidity.virtual_mass * options_.fluid->density;
+      b.previous_change << u_prev_.col(k) - u_prev2_.col(k), omega_prev_[k] - omega_prev2_[k];
+    }
   }
   // Clusters touch disjoint fluid nodes, so each reads u^{n+2/3} where no other one writes.
   const RigidFluidInput in{&fluid_->lumped_mass(),

@@ -37,6 +37,19 @@
 ///     viscosity), Ar_c = 200 where the two errors are equal (measured): s -> 1 for creeping
 ///     settling, -> 0 for inertial settling, a blend between whose errors partly cancel.
 /// Nothing is lagged or stored; the cost is one spread per body and step.
+///
+/// Bodies lighter than the fluid (rigidity.virtual_mass = alpha, default 1): Eq. 30 carries
+/// the excess inertia (rho_s - rho_f)(u^{n+1} - u^n) / dt, negative for rho_s < rho_f, whose
+/// update is then an explicit extrapolation (the added-mass instability of partitioned
+/// schemes: at rho_s / rho_f = 0.1 uzawa-cg meets an indefinite velocity matrix and the direct
+/// solve trips the energy guard in five steps). After Schwarz, Kempe & Froehlich (2015, JCP
+/// 281, "A temporal discretization scheme to compute the motion of light particles in viscous
+/// flows by an immersed boundary method") a virtual mass alpha rho_f is added to the body on
+/// both sides, alpha rho_f (U^{n+1} - U^n) / dt = alpha rho_f (U^n - U^{n-1}) / dt (an O(dt)
+/// consistent term), so the excess inertia is rho_s - rho_f + alpha rho_f >= rho_s > 0 for
+/// alpha >= 1. Measured (docs/validation.md, light bodies): 0.5 and 0.2 rise at the Faxen speed
+/// (-2.4 and -2.1 %) after a damped transient; 0.1 runs in the inertial stability scene but in
+/// creeping flow oscillates about the right speed without decaying.
 
 #include <map>
 #include <memory>
@@ -173,6 +186,8 @@ class Scene {
   // Coupled-run state between sub-steps.
   Eigen::Matrix2Xd u_prev_;     ///< U^{n-1}
   Eigen::VectorXd omega_prev_;  ///< omega^{n-1}
+  Eigen::Matrix2Xd u_prev2_;    ///< in the rigidity step: U^{n-1} (u_prev_ then holds U^n)
+  Eigen::VectorXd omega_prev2_;
   bool first_step_ = true;
   Eigen::Matrix2Xd collision_acc_;  ///< A_c^{n+1} (Eq. 27)
   Eigen::VectorXd collision_ang_acc_;

@@ -26,6 +26,9 @@ struct RigidityOptions {
   /// How Eq. 30 meets the viscous sub-steps (Scene.hpp): "traction", "split" (the seed), or
   /// "auto" (resolved by resolve_coupling before a Scene is built).
   std::string coupling = "auto";
+  /// Virtual mass alpha (of rho_f V) on both sides of Eq. 30 for bodies lighter than the fluid
+  /// (Scene.hpp); 0: the seed's Eq. 30 as written.
+  double virtual_mass = 1.0;
 };
 
 struct SceneOptions {

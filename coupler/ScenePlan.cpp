@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 #include "fluid/Rheology.hpp"
@@ -108,6 +109,18 @@ std::vector<std::string> plan_scene(const SceneOptions& o) {
                  : o.fluid     ? ""
                                : " (dry: gravity applied by the integrator)"));
     if (o.fluid) m.push_back("rigidity: " + o.rigidity.solver + ", " + describe_coupling(o));
+    if (o.fluid && o.rigidity.virtual_mass > 0.0) {
+      long light = 0;
+      for (const auto& b : o.particles->bodies) light += b.density < o.fluid->density;
+      if (light > 0) {
+        std::ostringstream line;
+        line << "rigidity: virtual mass " << o.rigidity.virtual_mass
+             << " rho_f V on both sides of Eq. 30 for the " << light
+             << (light == 1 ? " body" : " bodies")
+             << " lighter than the fluid (Schwarz et al. 2015; coupler/Scene.hpp)";
+        m.push_back(line.str());
+      }
+    }
   }
   for (const auto& l : left_out) m.push_back("not built: " + l);
   return m;

@@ -413,6 +413,10 @@ void read_scene(JsonReader r, SceneConfig& c) {
            "docs/validation.md, viscous regime)");
   g.number("tol", s.rigidity.tol, Range::open_closed(0.0, 1e-2), "", "relative tolerance");
   g.integer("max_iter", s.rigidity.max_iter, 1, 1000000, "iteration cap");
+  g.number(
+      "virtual_mass", s.rigidity.virtual_mass, Range::closed(0.0, 10.0), "",
+      "virtual mass alpha rho_f V on both sides of Eq. 30 for bodies lighter than the fluid "
+      "(Schwarz et al. 2015; 0: the seed's step, which refuses or loses rho_s / rho_f <= 0.2)");
   g.finish();
   if (r.has("particles")) {
     s.particles.emplace();

@@ -39,7 +39,9 @@ TEST_P(StabilityCase, PassesEveryCheck) {
 // stiffness ladder at 1e3 and 1e6 times the soft spring (the latter stops loudly with substep),
 // the stiffest Glowinski force in fluid with substep (stops loudly), bodies touching at t = 0
 // (stops loudly), the Re = 100 cavity at Courant 2, Oldroyd-B Couette flow at Wi = 10; with the
-// non-smooth contact, bodies touching at t = 0 and a disk of rho_s = 1000 landing (issue 14).
+// non-smooth contact, bodies touching at t = 0 and a disk of rho_s = 1000 landing; a disk of
+// rho_s / rho_f = 0.2 rising with the virtual mass (issue 14; density_0p1_direct, which the
+// energy guard used to stop, now runs to its end with it).
 INSTANTIATE_TEST_SUITE_P(Ci, StabilityCase,
                          ::testing::Values("density_2", "dry_spring_k1e9_substep",
                                            "dry_spring_k1e12_substep",
@@ -47,6 +49,6 @@ INSTANTIATE_TEST_SUITE_P(Ci, StabilityCase,
                                            "cavity_re100_courant2", "oldroyd_b_couette_wi10",
                                            "fluid_glowinski_eps1e-5_substep", "touching_cvode",
                                            "density_0p1_direct", "touching_nonsmooth",
-                                           "density_1000_nonsmooth"));
+                                           "density_1000_nonsmooth", "density_0p2"));
 
 }  // namespace
