@@ -15,6 +15,7 @@
 #include "particles/CollisionModel.hpp"
 #include "particles/DryDynamics.hpp"
 #include "particles/MakeShape.hpp"
+#include "particles/NonsmoothContact.hpp"
 #include "particles/ParticleIntegrator.hpp"
 #include "particles/ParticleSystem.hpp"
 
@@ -103,7 +104,14 @@ SceneState Scene::state() const {
     s.dry_step = d.step;
     s.dry_initial_energy = d.initial_energy;
   }
+  if (const auto* m = impulse_model()) s.contact_impulses = m->warm_start();
   return s;
+}
+
+const particles::NonsmoothContact* Scene::impulse_model() const {
+  if (collision_model_) return collision_model_->nonsmooth();
+  if (dry_) return dry_->collision_model().nonsmooth();
+  return nullptr;
 }
 
 void Scene::set_state(const SceneState& s) {
@@ -123,6 +131,7 @@ void Scene::set_state(const SceneState& s) {
   }
   if (fluid_) fluid_->set_state(s.fluid);
   if (dry_) dry_->set_state({s.dry_time, s.dry_step, s.dry_initial_energy});
+  if (const auto* m = impulse_model()) m->set_warm_start(s.contact_impulses);
   step_ = s.step;
   time_ = s.time;
 }

@@ -73,6 +73,7 @@ class ParticleSystem;
 class DryDynamics;
 class CollisionModel;
 class CollisionForces;
+class NonsmoothContact;
 class ParticleIntegrator;
 }  // namespace dlm::particles
 
@@ -91,6 +92,8 @@ struct SceneState {
   long dry_step = 0;
   double dry_initial_energy = 0.0;
   double energy_reference = 0.0;  ///< coupled runs: reference of the energy guard, erg/cm
+  /// Non-smooth contact: the warm-start impulses (NonsmoothContact::warm_start); else empty.
+  std::vector<double> contact_impulses;
 };
 
 /// Wall time per sub-step: total seconds and number of calls.
@@ -161,6 +164,8 @@ class Scene {
   /// Traction coupling: the tractions at X^n (nodes_n) as the fluid's nodal load.
   void spread_traction(const std::vector<Eigen::Matrix2Xd>& nodes_n);
   void impose_initial_rigid_motion();
+  /// The collision model of the run if it acts by impulses (coupled or dry), else null.
+  const particles::NonsmoothContact* impulse_model() const;
   /// Fluid + body kinetic energy and the bodies' buoyant potential, erg per cm of depth.
   double mechanical_energy() const;
   void update_solid_fraction();

@@ -69,6 +69,9 @@ void write_checkpoint(const std::string& path, const coupler::SceneState& s,
     put(g.id(), "theta", s.theta);
     put(g.id(), "omega", s.omega);
     put(g.id(), "omega_prev", s.omega_prev);
+    if (!s.contact_impulses.empty())
+      write_doubles(g.id(), "contact_impulses", s.contact_impulses.data(),
+                    {s.contact_impulses.size()});
     check(H5Fflush(file.id(), H5F_SCOPE_GLOBAL), "flush " + tmp);
   }
   std::filesystem::rename(tmp, path);
@@ -103,6 +106,8 @@ Checkpoint read_checkpoint(const std::string& path) {
     s.theta = get_vector(g.id(), "theta");
     s.omega = get_vector(g.id(), "omega");
     s.omega_prev = get_vector(g.id(), "omega_prev");
+    if (exists(g.id(), "contact_impulses"))
+      s.contact_impulses = read_doubles(g.id(), "contact_impulses");
     return c;
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const ConfigError*>(&e)) throw;

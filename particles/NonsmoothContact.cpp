@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace dlm::particles {
 
@@ -179,6 +180,29 @@ ImpulseSolve NonsmoothContact::solve(const ParticleSystem& system, const Eigen::
     if (r.p_n > 0.0) previous_.emplace(key(r.i, r.j), Eigen::Vector2d(r.p_n, r.p_t));
   }
   return out;
+}
+
+std::vector<double> NonsmoothContact::warm_start() const {
+  std::vector<long> keys;
+  keys.reserve(previous_.size());
+  for (const auto& [k, p] : previous_) keys.push_back(k);
+  std::sort(keys.begin(), keys.end());
+  std::vector<double> out;
+  out.reserve(3 * keys.size());
+  for (long k : keys) {
+    const Eigen::Vector2d& p = previous_.at(k);
+    out.insert(out.end(), {static_cast<double>(k), p.x(), p.y()});
+  }
+  return out;
+}
+
+void NonsmoothContact::set_warm_start(const std::vector<double>& impulses) const {
+  if (impulses.size() % 3 != 0)
+    throw std::invalid_argument("nonsmooth contact: a warm start is (key, p_n, p_t) triples");
+  previous_.clear();
+  for (std::size_t q = 0; q < impulses.size(); q += 3)
+    previous_.emplace(static_cast<long>(impulses[q]),
+                      Eigen::Vector2d(impulses[q + 1], impulses[q + 2]));
 }
 
 CollisionRegistry::Entry nonsmooth_contact_entry() {

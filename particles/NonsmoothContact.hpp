@@ -79,6 +79,12 @@ class NonsmoothContact final : public CollisionModel {
                      const Eigen::VectorXd& theta, const Eigen::Matrix2Xd& v_free,
                      const Eigen::VectorXd& w_free, double dt) const;
 
+  /// The warm-start impulses of the last solve, (pair key, p_n, p_t) per active contact, sorted
+  /// by key: part of a run's state (checkpoints), so that a restart continues bit for bit.
+  std::vector<double> warm_start() const;
+  /// Restores warm_start()'s list (empty: a cold start).
+  void set_warm_start(const std::vector<double>& impulses) const;
+
   double restitution() const { return e_; }
   double friction() const { return mu_; }
 

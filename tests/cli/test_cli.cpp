@@ -583,6 +583,29 @@ TEST(Restart, ContinuesBitForBit) {
   for (const auto& d : {full, a, b}) fs::remove_all(d);
 }
 
+TEST(Restart, NonsmoothContactContinuesBitForBit) {
+  // Three disks resting on each other and the floor from t = 0 (nonsmooth contact): the
+  // warm-start impulses are part of the checkpoint, so 40 steps straight equal 20 + 20 after a
+  // restart to the last bit (with a cold start after the restart they differed by about 1e-8
+  // relative in the positions at t = 0.08 s: the Gauss-Seidel sweeps stop at their tolerance
+  // from another start).
+  const std::string scene =
+      std::string(DLMFD_SOURCE_DIR) + "/configs/stability/touching_nonsmooth.json --quiet";
+  const fs::path full = run_dir("restart_ns_full"), a = run_dir("restart_ns_a"),
+                 b = run_dir("restart_ns_b");
+  ASSERT_EQ(run("run " + scene + " --set time.end=0.08 --out " + full.string()).code, 0);
+  ASSERT_EQ(run("run " + scene + " --set time.end=0.04 --out " + a.string()).code, 0);
+  const Result r = run("run " + scene + " --set time.end=0.08 --out " + b.string() + " --restart " +
+                       (a / "checkpoint.h5").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string straight = slurp(full / "particles.csv");
+  const std::string restarted = slurp(b / "particles.csv");
+  const std::string tail = restarted.substr(restarted.find('\n') + 1);
+  ASSERT_FALSE(tail.empty());
+  EXPECT_EQ(straight.substr(straight.size() - tail.size()), tail);
+  for (const auto& d : {full, a, b}) fs::remove_all(d);
+}
+
 TEST(Restart, AgainstADifferentSceneIsRefused) {
   const fs::path a = run_dir("refuse_a"), b = run_dir("refuse_b");
   ASSERT_EQ(run("run " + kCoarseDkt + " --set time.end=0.05 --out " + a.string()).code, 0);
