@@ -9,6 +9,7 @@
 
 #include "fluid/Rheology.hpp"
 #include "particles/CollisionModel.hpp"
+#include "particles/CvodeIntegrator.hpp"
 #include "particles/MakeShape.hpp"
 
 namespace dlm::coupler {
@@ -104,7 +105,15 @@ std::vector<std::string> plan_scene(const SceneOptions& o) {
                  : info.has_forces ? (several ? " (cell-list neighbour search and walls)"
                                               : " (one body: walls only, no neighbour search)")
                                    : " (no forces)"));
-    m.push_back("integrator: " + o.particles->integrator.model.name +
+    const auto& integrator = o.particles->integrator.model;
+    std::string linear;  // CVODE's Newton linear solver, chosen by body count ("auto")
+    if (integrator.name == "cvode" && !info.impulses)
+      linear = ", linear solver " +
+               particles::cvode_linear_solver(integrator.parameters,
+                                              static_cast<long>(o.particles->bodies.size())) +
+               " (" + std::to_string(o.particles->bodies.size()) + " bodies; dense up to " +
+               std::to_string(particles::kCvodeDenseMaxBodies) + ")";
+    m.push_back("integrator: " + integrator.name + linear +
                 (info.impulses ? " (not used: the nonsmooth contact steps the bodies itself)"
                  : o.fluid     ? ""
                                : " (dry: gravity applied by the integrator)"));

@@ -64,7 +64,14 @@ CvodeIntegrator::CvodeIntegrator(const core::Parameters& parameters,
       rtol_(parameters.number("rtol")),
       atol_(parameters.number("atol")),
       max_steps_(parameters.integer("max_steps")),
-      dense_(parameters.text("linear_solver") == "dense") {}
+      linear_solver_(parameters.text("linear_solver")) {}
+
+std::string cvode_linear_solver(const core::Parameters& parameters, long n_bodies) {
+  const std::string choice =
+      parameters.has("linear_solver") ? parameters.text("linear_solver") : "auto";
+  if (choice != "auto") return choice;
+  return n_bodies <= kCvodeDenseMaxBodies ? "dense" : "gmres";
+}
 
 IntegratorRegistry::Entry cvode_integrator_entry() {
   return {
@@ -73,8 +80,9 @@ IntegratorRegistry::Entry cvode_integrator_entry() {
       {core::number("rtol", 1e-8, 0.0, 1e-1, "", "relative tolerance", true),
        core::number("atol", 1e-10, 0.0, 1.0, "cm", "absolute tolerance", true),
        core::integer("max_steps", 100000, 1, 100000000, "internal steps allowed per time step"),
-       core::choice("linear_solver", "dense",
-                    {{"dense", "exact difference-quotient Jacobian, O(N^2) memory (few bodies)"},
+       core::choice("linear_solver", "auto",
+                    {{"auto", "dense up to 64 bodies, gmres above"},
+                     {"dense", "exact difference-quotient Jacobian, O(N^2) memory (few bodies)"},
                      {"gmres", "matrix-free SPGMR, O(N) memory (many bodies)"}},
                     "Newton linear solver")},
       [](const core::Parameters& p, const IntegratorOptions& o) {
@@ -83,7 +91,7 @@ IntegratorRegistry::Entry cvode_integrator_entry() {
       {[](const core::Parameters& p, double n) {
         const double n_eq = 6.0 * n;  // CVODE vectors and history
         double bytes = 30.0 * n_eq * sizeof(double);
-        if (p.text("linear_solver") == "dense")  // the dense Jacobian and its factor
+        if (cvode_linear_solver(p, static_cast<long>(n)) == "dense")  // Jacobian and factor
           bytes += 2.0 * n_eq * n_eq * sizeof(double) + n_eq * sizeof(long);
         else  // SPGMR Krylov basis (maxl = 5) + work
           bytes += 12.0 * n_eq * sizeof(double);
@@ -160,7 +168,7 @@ void CvodeIntegrator::advance(const ParticleSystem& system, CollisionForces& for
     check(CVodeSStolerances(mem, rtol_, atol_), "CVodeSStolerances");
     check(CVodeSetUserData(mem, this), "CVodeSetUserData");
     check(CVodeSetMaxNumSteps(mem, max_steps_), "CVodeSetMaxNumSteps");
-    if (dense_) {
+    if (linear_solver_ == "dense" || (linear_solver_ == "auto" && n <= kCvodeDenseMaxBodies)) {
       s.matrix.reset(check_ptr(SUNDenseMatrix(n_eq, n_eq, s.context.get()), "SUNDenseMatrix"));
       s.linear_solver.reset(check_ptr(SUNLinSol_Dense(s.y.get(), s.matrix.get(), s.context.get()),
                                       "SUNLinSol_Dense"));

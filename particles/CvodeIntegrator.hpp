@@ -8,7 +8,9 @@
 /// Method: variable-order variable-step BDF (CV_BDF), Newton iteration with a dense direct
 /// linear solver and CVODE's difference-quotient Jacobian ("dense", O((6N)^2) memory, for up to
 /// a few hundred bodies) or matrix-free GMRES ("gmres", SPGMR without preconditioner, O(N)
-/// memory); scalar tolerances rtol, atol (its parameters); at most max_steps internal steps
+/// memory), or "auto" (the default): dense up to kCvodeDenseMaxBodies bodies, gmres above (the
+/// dense Jacobian of 1,000 bodies would take 288 MB and an O(N^3) factorisation per Newton
+/// setup); scalar tolerances rtol, atol (its parameters); at most max_steps internal steps
 /// per time step; CVodeSetStopTime(dt) so that no step passes the end of the time step.
 /// Returns X^{n+1}, theta^{n+1}, A_c^{n+1} (Eq. 27), dV_c exactly as SubstepIntegrator does.
 ///
@@ -21,8 +23,16 @@
 
 #include <exception>
 #include <memory>
+#include <string>
 
 namespace dlm::particles {
+
+/// "auto": the dense linear solver up to this many bodies, gmres above.
+inline constexpr int kCvodeDenseMaxBodies = 64;
+
+/// The linear solver CVODE uses for `n_bodies` with the integrator parameters `parameters`
+/// ("dense" or "gmres"; linear_solver absent: "auto").
+std::string cvode_linear_solver(const core::Parameters& parameters, long n_bodies);
 
 class CvodeIntegrator final : public ParticleIntegrator {
  public:
@@ -45,7 +55,7 @@ class CvodeIntegrator final : public ParticleIntegrator {
 
   double rtol_, atol_;
   long max_steps_;
-  bool dense_;  ///< linear_solver "dense" (else "gmres")
+  std::string linear_solver_;  ///< "dense", "gmres" or "auto"
   std::unique_ptr<Solver> solver_;
   // Valid during advance() only.
   const ParticleSystem* system_ = nullptr;  // non-owning

@@ -1,5 +1,6 @@
 // Dry granular dynamics: binary collisions (momentum, penetration, restitution), wall rebound,
 // failures, determinism, memory estimate, input validation.
+#include "particles/CvodeIntegrator.hpp"
 #include "particles/DryDynamics.hpp"
 #include "particles/MemoryEstimate.hpp"
 #include "particles/ParticleFailure.hpp"
@@ -242,9 +243,14 @@ TEST(MemoryEstimate, GrowsWithTheSceneAndCoversTheDenseJacobian) {
   EXPECT_GT(s, 10u * 16u * sizeof(double));
   big.integrator.model.name = "cvode";
   const double jac = 2.0 * 6000.0 * 6000.0 * sizeof(double);
+  // "auto" takes gmres above 64 bodies, "dense" keeps the Jacobian.
+  EXPECT_LT(static_cast<double>(estimate_memory_bytes(big)), jac / 50);
+  big.integrator.model.parameters.set("linear_solver", "dense");
   EXPECT_GT(static_cast<double>(estimate_memory_bytes(big)), jac);
   big.integrator.model.parameters.set("linear_solver", "gmres");
   EXPECT_LT(static_cast<double>(estimate_memory_bytes(big)), jac / 50);
+  EXPECT_EQ(cvode_linear_solver({}, 64), "dense");
+  EXPECT_EQ(cvode_linear_solver({}, 65), "gmres");
 }
 
 }  // namespace
