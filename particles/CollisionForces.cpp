@@ -32,6 +32,7 @@ CollisionForces::CollisionForces(const ParticleSystem& system, const CollisionMo
       // A fifth of the largest interaction distance: a rebuild after a displacement of a tenth
       // of it, i.e. rarely within one step, while the list stays short.
       range_(model.range()),
+      friction_(model.has_friction()),
       skin_(0.2 * (2.0 * system.max_bounding_radius() + range_)) {
   const int n = system.n_bodies();
   disk_.resize(n);
@@ -129,7 +130,7 @@ bool CollisionForces::visit_pair(int i, int j, const Eigen::Matrix2Xd& x,
   const double vj1 = pu[2 * j + 1] + wj * (c.point_j.x() - xj0);
   const double vr0 = vi0 - vj0, vr1 = vi1 - vj1;
   const double* m = system_.masses().data();
-  const ContactInput in{c, false, m[i], m[j], 0.5 * (m[i] + m[j]) * g_norm_, vr0 * n0 + vr1 * n1};
+  ContactInput in{c, false, m[i], m[j], 0.5 * (m[i] + m[j]) * g_norm_, vr0 * n0 + vr1 * n1};
   note_gap(diag, c.gap / std::min(ri, rj), c.gap, i, j);
   const double f = model_.normal_force(in);
   if (f == 0.0) return false;
@@ -138,6 +139,15 @@ bool CollisionForces::visit_pair(int i, int j, const Eigen::Matrix2Xd& x,
   r.f1 = f * n1;
   r.t_i = 0.0;
   r.t_j = 0.0;
+  if (friction_) {  // F = f n + f_t t, t = (-n1, n0); torques (p - X) x F
+    in.tangential_velocity = -vr0 * n1 + vr1 * n0;
+    const double ft = model_.tangential_force(in, f);
+    r.f0 -= ft * n1;
+    r.f1 += ft * n0;
+    const Eigen::Vector2d fv(r.f0, r.f1);
+    r.t_i = cross(c.point_i - Eigen::Vector2d(xi0, xi1), fv);
+    r.t_j = cross(c.point_j - Eigen::Vector2d(xj0, xj1), fv);
+  }
   return true;
 }
 
@@ -149,24 +159,29 @@ bool CollisionForces::respond(int i, int j, const Contact& c, const Eigen::Matri
   const Eigen::Vector2d xi = x.col(i);
   Eigen::Vector2d v_rel = point_velocity(xi, u.col(i), omega[i], c.point_i);
   if (!wall) v_rel -= point_velocity(x.col(j), u.col(j), omega[j], c.point_j);
-  const ContactInput in{c,
-                        wall,
-                        m[i],
-                        wall ? std::numeric_limits<double>::infinity() : m[j],
-                        wall ? m[i] * g_norm_ : 0.5 * (m[i] + m[j]) * g_norm_,
-                        v_rel.dot(c.normal)};
+  ContactInput in{c,
+                  wall,
+                  m[i],
+                  wall ? std::numeric_limits<double>::infinity() : m[j],
+                  wall ? m[i] * g_norm_ : 0.5 * (m[i] + m[j]) * g_norm_,
+                  v_rel.dot(c.normal)};
   const double r_min = wall ? system_.bounding_radii()[i]
                             : std::min(system_.bounding_radii()[i], system_.bounding_radii()[j]);
   note_gap(diag, c.gap / r_min, c.gap, i, j);
   const double f = model_.normal_force(in);
   if (f == 0.0) return false;
   ++diag.n_contacts;
-  const Eigen::Vector2d fn = f * c.normal;
+  Eigen::Vector2d fn = f * c.normal;
+  if (friction_) {  // F = f n + f_t t, t = n turned by +90 degrees
+    const Eigen::Vector2d t(-c.normal.y(), c.normal.x());
+    in.tangential_velocity = v_rel.dot(t);
+    fn += model_.tangential_force(in, f) * t;
+  }
   r.f0 = fn.x();
   r.f1 = fn.y();
-  // Disks: the lever arm is parallel to the normal, the torque is exactly zero.
-  r.t_i = disk_[i] ? 0.0 : cross(c.point_i - xi, fn);
-  r.t_j = wall || disk_[j] ? 0.0 : cross(c.point_j - x.col(j), fn);
+  // Disks without friction: the lever arm is parallel to the force, the torque is exactly zero.
+  r.t_i = disk_[i] && !friction_ ? 0.0 : cross(c.point_i - xi, fn);
+  r.t_j = wall || (disk_[j] && !friction_) ? 0.0 : cross(c.point_j - x.col(j), fn);
   return true;
 }
 
@@ -203,17 +218,17 @@ void CollisionForces::compute(const Eigen::Matrix2Xd& x, const Eigen::VectorXd& 
       if (visit_wall(i, w, x, theta, u, omega, diag_, r)) {
         pf[2 * i] -= r.f0;
         pf[2 * i + 1] -= r.f1;
-        if (!disk_[i]) torque[i] -= r.t_i;
+        if (!disk_[i] || friction_) torque[i] -= r.t_i;
       }
     }
     for (int j = i + 1; j < n; ++j) {
       if (visit_pair(i, j, x, theta, u, omega, diag_, r)) {
         pf[2 * i] -= r.f0;
         pf[2 * i + 1] -= r.f1;
-        if (!disk_[i]) torque[i] -= r.t_i;
+        if (!disk_[i] || friction_) torque[i] -= r.t_i;
         pf[2 * j] += r.f0;
         pf[2 * j + 1] += r.f1;
-        if (!disk_[j]) torque[j] += r.t_j;
+        if (!disk_[j] || friction_) torque[j] += r.t_j;
       }
     }
   }
@@ -263,7 +278,7 @@ void CollisionForces::compute_pairs(const Eigen::Matrix2Xd& x, const Eigen::Vect
   auto sums = [&](int i0, int i1) {
     for (int i = i0; i < i1; ++i) {
       double f0 = pf[2 * i], f1 = pf[2 * i + 1], tq = pt[i];
-      const bool disk = disk_[i] != 0;
+      const bool disk = disk_[i] != 0 && !friction_;
       for (int q = lower_start_[i]; q < lower_start_[i + 1]; ++q) {
         const int k = lower_pair_[q];
         if (!pair_active_[k]) continue;
@@ -301,7 +316,7 @@ void CollisionForces::compute_pairs(const Eigen::Matrix2Xd& x, const Eigen::Vect
           if (visit_wall(i, w, x, theta, u, omega, diag, r)) {
             pf[2 * i] -= r.f0;
             pf[2 * i + 1] -= r.f1;
-            if (!disk_[i]) pt[i] -= r.t_i;
+            if (!disk_[i] || friction_) pt[i] -= r.t_i;
           }
         }
       }
@@ -310,10 +325,10 @@ void CollisionForces::compute_pairs(const Eigen::Matrix2Xd& x, const Eigen::Vect
         if (visit_pair(i, j, x, theta, u, omega, diag, r)) {
           pf[2 * i] -= r.f0;
           pf[2 * i + 1] -= r.f1;
-          if (!disk_[i]) pt[i] -= r.t_i;
+          if (!disk_[i] || friction_) pt[i] -= r.t_i;
           pf[2 * j] += r.f0;
           pf[2 * j + 1] += r.f1;
-          if (!disk_[j]) pt[j] += r.t_j;
+          if (!disk_[j] || friction_) pt[j] += r.t_j;
         }
       }
     }

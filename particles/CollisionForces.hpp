@@ -45,8 +45,8 @@ struct ContactDiagnostics {
   long n_contacts = 0;  ///< contacts with a non-zero force, summed over evaluations
 };
 
-/// The force of one contact on body j (+) and i (-): f n, and the torques (point - X) x (f n)
-/// (0 for disks).
+/// The force of one contact on body j (+) and i (-): f n (+ f_t t with friction), and the
+/// torques (point - X) x F (0 for disks without friction).
 struct PairResponse {
   double f0 = 0.0, f1 = 0.0;    ///< f n, dyn
   double t_i = 0.0, t_j = 0.0;  ///< dyn cm
@@ -90,8 +90,9 @@ class CollisionForces {
   const CollisionModel& model_;
   bool use_cell_list_;
   double g_norm_;
-  double range_;  ///< model_.range(), cm
-  double skin_;   ///< Verlet skin, cm
+  double range_;   ///< model_.range(), cm
+  bool friction_;  ///< model_.has_friction(): tangential forces, torques on disks too
+  double skin_;    ///< Verlet skin, cm
   CellList cells_;
   std::vector<int> candidates_;
   bool pairs_built_ = false;

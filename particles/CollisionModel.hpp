@@ -30,6 +30,8 @@ struct ContactInput {
   double mass_j = 0.0;           ///< g; walls: +infinity
   double weight = 0.0;           ///< (M_i + M_j)/2 |g| (walls: M_i |g|), dyn
   double normal_velocity = 0.0;  ///< (v_i - v_j) . n at the contact points, cm/s; > 0 closing
+  /// (v_i - v_j) . t, t = n turned by +90 degrees, cm/s (set only for models with friction).
+  double tangential_velocity = 0.0;
 };
 
 class CollisionModel {
@@ -45,6 +47,12 @@ class CollisionModel {
   virtual bool has_forces() const { return true; }
   /// Normal force magnitude f (dyn, per unit depth; > 0 repulsive) for one contact.
   virtual double normal_force(const ContactInput& input) const = 0;
+  /// True for a model with a tangential (friction) force; then tangential_force() is called and
+  /// disks get torques.
+  virtual bool has_friction() const { return false; }
+  /// Tangential force f_t (dyn; the force on j is f n + f_t t, on i its opposite) for a contact
+  /// whose normal force is f_n.
+  virtual double tangential_force(const ContactInput&, double /*f_n*/) const { return 0.0; }
   /// A model acting by impulses on the step's velocities instead of a force law
   /// (NonsmoothContact.hpp): the integrators hand the whole step to it. Force models: null.
   virtual const NonsmoothContact* nonsmooth() const { return nullptr; }

@@ -14,8 +14,12 @@
 ///   contact time t_c = pi / (omega_0 sqrt(1 - zeta^2)),  omega_0 = sqrt(k_n / m*).
 ///
 /// The force is not clipped at zero (the dashpot may pull briefly before separation): that is
-/// the model for which the e formula is exact. Parameters: spring_stiffness = k_n (dyn/cm per
-/// unit depth, g/s^2), restitution = e in (0, 1].
+/// the model for which the e formula is exact. Friction (mu > 0): a viscously regularised
+/// Coulomb force f_t = sign(v_t) min(mu max(f, 0), c_t |v_t|) along the tangent, c_t =
+/// 2 sqrt(m* k_n) (the contact's critical damping), v_t the
+/// sliding speed at the contact points (Haff & Werner 1986, Powder Technol. 48, 239-245; no
+/// tangential spring, so no history). Parameters: spring_stiffness = k_n (dyn/cm per unit depth,
+/// g/s^2), restitution = e in (0, 1], friction = mu (0: frictionless, the default).
 
 #include "particles/CollisionModel.hpp"
 
@@ -28,11 +32,13 @@ class SpringDashpotCollision final : public CollisionModel {
   std::string name() const final { return "spring-dashpot"; }
   double range() const final { return 0.0; }
   double normal_force(const ContactInput& input) const final;
+  bool has_friction() const final { return mu_ > 0.0; }
+  double tangential_force(const ContactInput& input, double f_n) const final;
   /// zeta(e) above.
   double damping_ratio() const { return zeta_; }
 
  private:
-  double k_n_, zeta_;
+  double k_n_, zeta_, mu_;
 };
 
 /// Registry entry "spring-dashpot" with its parameters.

@@ -171,8 +171,9 @@ TEST(CollisionForces, CellListEqualsBruteForceFor1000RandomBodies) {
       o.bodies.push_back(disk(ux(rng), ux(rng), ur(rng), uv(rng), uv(rng)));
     }
   }
-  for (const std::string name : {"glowinski", "spring-dashpot"}) {
-    o.collision.name = name;
+  for (const std::string name : {"glowinski", "spring-dashpot", "spring-dashpot friction"}) {
+    o.collision.name = name.substr(0, name.find(' '));
+    if (name == "spring-dashpot friction") o.collision.parameters.set("friction", 0.3);
     ParticleSystem sys(o);
     auto model = make_collision_model(o.collision);
     CollisionForces cells(sys, *model, true), brute(sys, *model, false);

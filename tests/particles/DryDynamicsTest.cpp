@@ -236,6 +236,32 @@ TEST(ParticleSystem, ValidatesInput) {
   EXPECT_GT(ok.mesh(0).n_triangles(), 0);
 }
 
+TEST(SpringDashpotFriction, ASlidingDiskStartsRollingAtTwoThirdsOfItsSpeed) {
+  // A disk sliding on the floor at v0 = 10 cm/s, mu = 0.5: Coulomb friction slows it and spins
+  // it up until v = -omega R; for a disk (I = M R^2 / 2) that is at v = 2 v0 / 3 (the billiard
+  // result), after which the regularised friction does no more work.
+  ParticleOptions o;
+  o.lx = 4.0;
+  o.ly = 1.0;
+  o.collision = {"spring-dashpot", {}};
+  o.collision.parameters.set("friction", 0.5);
+  o.integrator.model.parameters.set("substeps", 10);
+  o.bodies = {disk(0.5, 0.1, 0.1, 10.0, 0.0)};
+  ParticleSystem sys(o);
+  DryDynamics dry(sys);
+  for (int n = 0; n < 400; ++n) dry.step(1e-4);
+  EXPECT_NEAR(sys.velocities()(0, 0), 20.0 / 3.0, 0.05);
+  EXPECT_NEAR(-sys.angular_velocities()[0] * 0.1, sys.velocities()(0, 0), 0.05);
+  // Without friction nothing slows or spins it.
+  ParticleOptions f = o;
+  f.collision.parameters = {};
+  ParticleSystem free(f);
+  DryDynamics dry_free(free);
+  for (int n = 0; n < 400; ++n) dry_free.step(1e-4);
+  EXPECT_NEAR(free.velocities()(0, 0), 10.0, 1e-9);
+  EXPECT_EQ(free.angular_velocities()[0], 0.0);
+}
+
 TEST(MemoryEstimate, GrowsWithTheSceneAndCoversTheDenseJacobian) {
   ParticleOptions small = random_scene(10, 1), big = random_scene(1000, 1);
   const std::size_t s = estimate_memory_bytes(small), b = estimate_memory_bytes(big);
