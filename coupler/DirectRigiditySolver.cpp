@@ -36,8 +36,19 @@ void DirectRigiditySolver::solve_cluster(const RigidityProblem& p, RigidityResul
   const Eigen::MatrixXd r = p.cluster_rigid_modes();  // 2 np x 3 nb
   Eigen::MatrixXd g_inv_r(2 * np, 3 * nb);
   for (Eigen::Index c = 0; c < 3 * nb; ++c) g_inv_r.col(c) = apply_g_inv(r.col(c));
-  // (R^T G^{-1} R + R^T E R) xi = R^T G^{-1} g
-  Eigen::MatrixXd m = r.transpose() * g_inv_r;
+  // (R^T G^{-1} R + R^T E R) xi = R^T G^{-1} g. R is block-diagonal by body: R^T x is taken
+  // body by body (a dense R^T product costs 2 n_p (3 n_b)^2, minutes for a 500-body cluster).
+  auto rt_times = [&](const auto& x) {  // R^T x for x with 2 n_p rows
+    Eigen::MatrixXd out(3 * nb, x.cols());
+    for (Eigen::Index k = 0; k < nb; ++k) {
+      const auto& b = p.bodies[k];
+      const Eigen::Index n = b.n_nodes;
+      out.middleRows(3 * k, 3) = b.r.topRows(n).transpose() * x.middleRows(b.offset, n) +
+                                 b.r.bottomRows(n).transpose() * x.middleRows(np + b.offset, n);
+    }
+    return out;
+  };
+  Eigen::MatrixXd m = rt_times(g_inv_r);
   for (Eigen::Index k = 0; k < nb; ++k) {
     const auto& b = p.bodies[k];
     const Eigen::Index n = b.n_nodes;
@@ -46,7 +57,7 @@ void DirectRigiditySolver::solve_cluster(const RigidityProblem& p, RigidityResul
                                                           b.r.bottomRows(n).transpose() * er_y);
   }
   const Eigen::VectorXd g_inv_g = apply_g_inv(g);
-  const Eigen::VectorXd xi = m.partialPivLu().solve(r.transpose() * g_inv_g);
+  const Eigen::VectorXd xi = m.partialPivLu().solve(Eigen::VectorXd(rt_times(g_inv_g)));
   if (!xi.allFinite()) throw CouplingFailure("rigidity (direct): singular rigid-motion system");
 
   // u = u0 - D^{-1} Pi^T G^{-1} (g - R xi)
