@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "app/Progress.hpp"
@@ -39,7 +40,8 @@ class RunOutputs final : public coupler::StepObserver {
  public:
   RunOutputs(const io::SceneConfig& config, const std::string& dir, const coupler::Scene& scene)
       : resolved_json_(config.resolved_json),
-        checkpoint_((fs::path(dir) / "checkpoint.h5").string()) {
+        checkpoint_((fs::path(dir) / "checkpoint.h5").string()),
+        checkpoint_every_(config.output.checkpoint_every) {
     if (scene.has_particles())
       trajectories_ =
           std::make_unique<TrajectoryWriter>((fs::path(dir) / "particles.csv").string());
@@ -74,16 +76,40 @@ class RunOutputs final : public coupler::StepObserver {
     write_checkpoint(checkpoint_, last_good, resolved_json_);
   }
 
+  /// The final state's checkpoint if the last output did not write it (output.checkpoint_every).
+  void finish(const coupler::Scene& scene) {
+    if (checkpoint_step_ != scene.step_index()) write_state(scene);
+  }
+  /// Seconds spent writing, by output kind (run.json).
+  const std::map<std::string, double>& seconds() const { return seconds_; }
+  long checkpoints() const { return checkpoints_; }
+
  private:
+  template <class F>
+  void timed(const char* what, F&& f) {
+    const auto t0 = Clock::now();
+    f();
+    seconds_[what] += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  void write_state(const coupler::Scene& scene) {
+    timed("checkpoint", [&] { write_checkpoint(checkpoint_, scene.state(), resolved_json_); });
+    checkpoint_step_ = scene.step_index();
+    ++checkpoints_;
+  }
   void write_outputs(const coupler::Scene& scene) {
-    if (trajectories_) trajectories_->write(scene.particles(), scene.time());
-    if (fields_) fields_->write(scene);
-    if (probes_) probes_->write(scene.fluid(), scene.time());
-    write_checkpoint(checkpoint_, scene.state(), resolved_json_);
+    if (trajectories_)
+      timed("particles", [&] { trajectories_->write(scene.particles(), scene.time()); });
+    if (fields_) timed("fields", [&] { fields_->write(scene); });
+    if (probes_) timed("probes", [&] { probes_->write(scene.fluid(), scene.time()); });
+    if (checkpoint_every_ == 0 || scene.step_index() % checkpoint_every_ == 0) write_state(scene);
   }
 
   std::string resolved_json_;
   std::string checkpoint_;
+  int checkpoint_every_;
+  long checkpoint_step_ = -1;  ///< step of the last checkpoint written
+  long checkpoints_ = 0;
+  std::map<std::string, double> seconds_;
   std::unique_ptr<TrajectoryWriter> trajectories_;
   std::unique_ptr<FieldWriter> fields_;
   std::unique_ptr<ProbeWriter> probes_;
@@ -123,6 +149,7 @@ int run_scene(const io::SceneConfig& config, const RunControl& control) {
   loop.add_observer(stop);
   loop.add_observer(progress);
   const coupler::TimeLoopResult result = loop.run();
+  if (result.status != coupler::TimeLoopResult::Status::failed) outputs.finish(scene);
 
   int code = 0;
   if (result.status == coupler::TimeLoopResult::Status::stopped) {
@@ -149,6 +176,9 @@ int run_scene(const io::SceneConfig& config, const RunControl& control) {
   record.t_end = scene.time();
   for (const auto& [name, t] : scene.timers())
     if (t.calls > 0) record.seconds_per_substep[name] = t.seconds / t.calls;
+  for (const auto& [what, seconds] : outputs.seconds())
+    record.statistics["output_seconds_" + what] = seconds;
+  record.statistics["checkpoints_written"] = static_cast<double>(outputs.checkpoints());
   if (scene.has_fluid() && scene.has_particles()) {
     record.statistics["max_rigidity_residual"] = scene.max_rigidity_residual();
     record.statistics["rigidity_iterations"] = static_cast<double>(scene.rigidity_iterations());

@@ -20,6 +20,9 @@ struct ProbeOptions {
 struct OutputOptions {
   std::string dir;  ///< output folder; empty: runs/<scene name>
   int every = 10;   ///< write output every this many time steps
+  /// Write checkpoint.h5 at the outputs whose step is a multiple of this (0: at every output);
+  /// always at the end of a run and when it is stopped.
+  int checkpoint_every = 0;
   std::vector<std::string> fields{"velocity", "pressure"};  ///< HDF5 fields to write
   std::vector<ProbeOptions> probes;
 };

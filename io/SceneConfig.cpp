@@ -350,6 +350,9 @@ void read_output(JsonReader r, OutputOptions& o, bool has_fluid) {
   if (!has_fluid) o.fields.clear();  // a dry scene has no fields to write
   r.text("dir", o.dir, "output folder (empty: runs/<name>); --out overrides");
   r.integer("every", o.every, 1, 100000000, "write output every this many time steps");
+  r.integer("checkpoint_every", o.checkpoint_every, 0, 100000000,
+            "write checkpoint.h5 at the outputs whose step is a multiple of this (0: at every "
+            "output); always at the end and when a run is stopped");
   r.choice_list("fields", o.fields, field_choices(),
                 "fields written to fields.h5 (default without a fluid: none)");
   const std::size_t n = r.array_size("probes");

@@ -606,6 +606,29 @@ TEST(Restart, NonsmoothContactContinuesBitForBit) {
   for (const auto& d : {full, a, b}) fs::remove_all(d);
 }
 
+TEST(Restart, CheckpointEveryWritesLessOftenAndTheEndState) {
+  // 30 steps, outputs every 5: checkpoints at every output by default (7), with
+  // output.checkpoint_every = 20 at steps 0 and 20 and the end (3); the end state restarts.
+  const fs::path every = run_dir("ckpt_every"), sparse = run_dir("ckpt_sparse"),
+                 more = run_dir("ckpt_more");
+  ASSERT_EQ(run("run " + kCoarseDkt + " --set time.end=0.3 --out " + every.string()).code, 0);
+  ASSERT_EQ(run("run " + kCoarseDkt +
+                " --set time.end=0.3 --set output.checkpoint_every=20 --out " + sparse.string())
+                .code,
+            0);
+  EXPECT_NE(slurp(every / "run.json").find("\"checkpoints_written\": 7.0"), std::string::npos);
+  EXPECT_NE(slurp(sparse / "run.json").find("\"checkpoints_written\": 3.0"), std::string::npos)
+      << slurp(sparse / "run.json");
+  EXPECT_NE(slurp(sparse / "run.json").find("\"output_seconds_checkpoint\""), std::string::npos);
+  // The last checkpoint holds the final state (step 30): a restart continues from there.
+  const Result r =
+      run("run " + kCoarseDkt + " --set time.end=0.4 --set output.checkpoint_every=20 --out " +
+          more.string() + " --restart " + (sparse / "checkpoint.h5").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(slurp(more / "run.json").find("\"restart_step\": 30.0"), std::string::npos);
+  for (const auto& d : {every, sparse, more}) fs::remove_all(d);
+}
+
 TEST(Restart, AgainstADifferentSceneIsRefused) {
   const fs::path a = run_dir("refuse_a"), b = run_dir("refuse_b");
   ASSERT_EQ(run("run " + kCoarseDkt + " --set time.end=0.05 --out " + a.string()).code, 0);
