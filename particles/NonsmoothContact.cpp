@@ -1,7 +1,6 @@
 #include "particles/NonsmoothContact.hpp"
 
-#include "particles/CellList.hpp"
-#include "particles/ContactGeometry.hpp"
+#include "particles/ContactSearch.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -63,7 +62,6 @@ ImpulseSolve NonsmoothContact::solve(const ParticleSystem& system, const Eigen::
   const long n_keys = n + n_walls;
   auto key = [n_keys](int i, int j) { return static_cast<long>(i) * n_keys + (j + n_walls); };
   auto add = [&](int i, int j, const Contact& c) {
-    if (c.gap > margin) return;
     Row r;
     r.i = i;
     r.j = j;
@@ -96,25 +94,7 @@ ImpulseSolve NonsmoothContact::solve(const ParticleSystem& system, const Eigen::
     }
     rows.push_back(r);
   };
-  const double lx = system.lx(), ly = system.ly();
-  CellList cells;
-  cells.build(x, lx, ly, 2.0 * system.max_bounding_radius() + margin);
-  std::vector<int> partners;
-  for (int i = 0; i < n; ++i) {
-    const Pose pi{x.col(i), theta[i]};
-    const double wall_distance[n_walls] = {x(0, i), lx - x(0, i), x(1, i), ly - x(1, i)};
-    for (int w = 0; w < n_walls; ++w)
-      if (wall_distance[w] <= radius[i] + margin)
-        add(i, -1 - w, collide_wall(system.shape(i), pi, static_cast<Wall>(w), lx, ly));
-    partners.clear();
-    cells.candidates_above(i, partners);
-    std::sort(partners.begin(), partners.end());
-    for (int j : partners) {
-      const double cut = radius[i] + radius[j] + margin;
-      if ((x.col(j) - x.col(i)).squaredNorm() > cut * cut) continue;
-      add(i, j, collide(system.shape(i), pi, system.shape(j), Pose{x.col(j), theta[j]}));
-    }
-  }
+  for_each_contact(system, x, theta, margin, add);
   out.n_contacts = static_cast<int>(rows.size());
   previous_.clear();
   if (rows.empty()) return out;

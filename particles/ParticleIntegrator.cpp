@@ -1,7 +1,6 @@
 #include "particles/ParticleIntegrator.hpp"
 
-#include "particles/CellList.hpp"
-#include "particles/ContactGeometry.hpp"
+#include "particles/ContactSearch.hpp"
 #include "particles/CvodeIntegrator.hpp"
 #include "particles/NonsmoothContact.hpp"
 #include "particles/ParticleFailure.hpp"
@@ -120,36 +119,18 @@ void ParticleIntegrator::advance_by_impulses(const ParticleSystem& system,
 
 ContactDiagnostics contact_diagnostics(const ParticleSystem& system, const Eigen::Matrix2Xd& x,
                                        const Eigen::VectorXd& theta) {
-  // Every wall and every pair within touching distance of the bounding circles.
   ContactDiagnostics d;
-  const int n = system.n_bodies();
   const Eigen::VectorXd& radius = system.bounding_radii();
-  const double lx = system.lx(), ly = system.ly();
-  auto note = [&](const Contact& c, double r_min, int i, int j) {
-    if (c.gap <= 0.0) ++d.n_contacts;
+  for_each_contact(system, x, theta, 0.0, [&](int i, int j, const Contact& c) {
+    ++d.n_contacts;
+    const double r_min = j >= 0 ? std::min(radius[i], radius[j]) : radius[i];
     if (c.gap / r_min < d.min_relative_gap) {
       d.min_relative_gap = c.gap / r_min;
       d.min_gap = c.gap;
       d.body_i = i;
       d.body_j = j;
     }
-  };
-  CellList cells;
-  cells.build(x, lx, ly, 2.0 * system.max_bounding_radius());
-  std::vector<int> partners;
-  for (int i = 0; i < n; ++i) {
-    const Pose pi{x.col(i), theta[i]};
-    for (int w = 0; w < n_walls; ++w)
-      note(collide_wall(system.shape(i), pi, static_cast<Wall>(w), lx, ly), radius[i], i, -1 - w);
-    partners.clear();
-    cells.candidates_above(i, partners);
-    for (int j : partners) {
-      const double cut = radius[i] + radius[j];
-      if ((x.col(j) - x.col(i)).squaredNorm() > cut * cut) continue;
-      note(collide(system.shape(i), pi, system.shape(j), Pose{x.col(j), theta[j]}),
-           std::min(radius[i], radius[j]), i, j);
-    }
-  }
+  });
   return d;
 }
 

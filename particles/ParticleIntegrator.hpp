@@ -68,8 +68,8 @@ struct StepResult {
 
 class NonsmoothContact;
 
-/// Deepest contact at (x, theta) over every wall and every pair whose bounding circles overlap
-/// (n_contacts counts the touching or overlapping ones).
+/// Deepest contact at (x, theta) among the touching or overlapping ones (gap <= 0), and their
+/// number.
 ContactDiagnostics contact_diagnostics(const ParticleSystem& system, const Eigen::Matrix2Xd& x,
                                        const Eigen::VectorXd& theta);
 

@@ -555,21 +555,34 @@ const std::string kCoarseDkt =
     " --set particles.mesh_h=0.03125 --set particles.collision.range=0.03125"
     " --set output.every=5";
 
+/// Runs `scene` straight to t_end, and to t_mid then restarted from its checkpoint to t_end:
+/// the restarted run's trajectories must be the straight run's tail, to the last bit. Returns
+/// the run folders {straight, first part, restarted}.
+std::array<fs::path, 3> run_straight_and_restarted(const std::string& scene,
+                                                   const std::string& name, const char* t_mid,
+                                                   const char* t_end) {
+  const fs::path full = run_dir(name + "_full"), a = run_dir(name + "_a"), b = run_dir(name + "_b");
+  EXPECT_EQ(run("run " + scene + " --set time.end=" + t_end + " --out " + full.string()).code, 0);
+  EXPECT_EQ(run("run " + scene + " --set time.end=" + t_mid + " --out " + a.string()).code, 0);
+  const Result r = run("run " + scene + " --set time.end=" + t_end + " --out " + b.string() +
+                       " --restart " + (a / "checkpoint.h5").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  const std::string straight = slurp(full / "particles.csv");
+  const std::string restarted = slurp(b / "particles.csv");
+  // the restarted run writes from t_mid on: its rows are the tail of the straight run's
+  const std::string tail = restarted.substr(restarted.find('\n') + 1);
+  EXPECT_FALSE(tail.empty());
+  EXPECT_GE(straight.size(), tail.size());
+  if (straight.size() >= tail.size()) {
+    EXPECT_EQ(straight.substr(straight.size() - tail.size()), tail);
+  }
+  return {full, a, b};
+}
+
 TEST(Restart, ContinuesBitForBit) {
   // 40 steps straight equal 20 steps, a restart from that checkpoint, and 20 more: every
   // trajectory value and the final fluid state, to the last bit.
-  const fs::path full = run_dir("restart_full"), a = run_dir("restart_a"), b = run_dir("restart_b");
-  ASSERT_EQ(run("run " + kCoarseDkt + " --set time.end=0.4 --out " + full.string()).code, 0);
-  ASSERT_EQ(run("run " + kCoarseDkt + " --set time.end=0.2 --out " + a.string()).code, 0);
-  const Result r = run("run " + kCoarseDkt + " --set time.end=0.4 --out " + b.string() +
-                       " --restart " + (a / "checkpoint.h5").string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  const std::string straight = slurp(full / "particles.csv");
-  const std::string restarted = slurp(b / "particles.csv");
-  // the restarted run writes from t = 0.2 on: its rows are the tail of the straight run's
-  const std::string tail = restarted.substr(restarted.find('\n') + 1);
-  ASSERT_FALSE(tail.empty());
-  EXPECT_EQ(straight.substr(straight.size() - tail.size()), tail);
+  const auto [full, a, b] = run_straight_and_restarted(kCoarseDkt, "restart", "0.2", "0.4");
   const std::string dump =
       "h5dump -d /state/fluid_ux -d /state/fluid_uy -d /state/fluid_p -d /state/x -d /state/u ";
   const Result s1 = shell(dump + (full / "checkpoint.h5").string());
@@ -591,19 +604,8 @@ TEST(Restart, NonsmoothContactContinuesBitForBit) {
   // from another start).
   const std::string scene =
       std::string(DLMFD_SOURCE_DIR) + "/configs/stability/touching_nonsmooth.json --quiet";
-  const fs::path full = run_dir("restart_ns_full"), a = run_dir("restart_ns_a"),
-                 b = run_dir("restart_ns_b");
-  ASSERT_EQ(run("run " + scene + " --set time.end=0.08 --out " + full.string()).code, 0);
-  ASSERT_EQ(run("run " + scene + " --set time.end=0.04 --out " + a.string()).code, 0);
-  const Result r = run("run " + scene + " --set time.end=0.08 --out " + b.string() + " --restart " +
-                       (a / "checkpoint.h5").string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  const std::string straight = slurp(full / "particles.csv");
-  const std::string restarted = slurp(b / "particles.csv");
-  const std::string tail = restarted.substr(restarted.find('\n') + 1);
-  ASSERT_FALSE(tail.empty());
-  EXPECT_EQ(straight.substr(straight.size() - tail.size()), tail);
-  for (const auto& d : {full, a, b}) fs::remove_all(d);
+  for (const auto& d : run_straight_and_restarted(scene, "restart_ns", "0.04", "0.08"))
+    fs::remove_all(d);
 }
 
 TEST(Restart, CheckpointEveryWritesLessOftenAndTheEndState) {

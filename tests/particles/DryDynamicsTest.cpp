@@ -5,6 +5,8 @@
 #include "particles/MemoryEstimate.hpp"
 #include "particles/ParticleFailure.hpp"
 
+#include "TestBodies.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,16 +15,7 @@
 namespace dlm::particles {
 namespace {
 
-ParticleSpec disk(double x, double y, double r, double u, double v) {
-  ParticleSpec s;
-  s.x = x;
-  s.y = y;
-  s.shape.parameters.set("radius", r);
-  s.u = u;
-  s.v = v;
-  s.density = 1.0;
-  return s;
-}
+using test::disk;
 
 Eigen::Vector2d momentum(const ParticleSystem& s) {
   Eigen::Vector2d p = Eigen::Vector2d::Zero();

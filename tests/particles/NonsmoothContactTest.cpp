@@ -4,6 +4,8 @@
 #include "particles/DryDynamics.hpp"
 #include "particles/NonsmoothContact.hpp"
 
+#include "TestBodies.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,16 +15,7 @@
 namespace dlm::particles {
 namespace {
 
-ParticleSpec disk(double x, double y, double r, double u = 0.0, double v = 0.0) {
-  ParticleSpec s;
-  s.x = x;
-  s.y = y;
-  s.shape.parameters.set("radius", r);
-  s.u = u;
-  s.v = v;
-  s.density = 1.0;
-  return s;
-}
+using test::disk;
 
 ParticleOptions box(double lx, double ly, double gy, double e = 0.0, double mu = 0.0) {
   ParticleOptions o;
