@@ -33,7 +33,11 @@ StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& d
       c_visc_(c_visc),
       tol_(tol),
       inner_tol_(inner_tolerance(velocity_solver, tol)),
-      max_iterations_(max_iterations) {
+      max_iterations_(max_iterations),
+      // The pressure Laplacian of the preconditioner: Neumann in a closed box (kernel: the
+      // constants); p = 0 at the outflow sides' pressure nodes in an open one (Cahouet &
+      // Chabard 1988 with the do-nothing condition).
+      poisson_(ops, pressure_outflow) {
   if (!(c_mass >= 0.0) || !(c_visc > 0.0)) {
     throw std::invalid_argument("StokesSolver: need c_mass >= 0 and c_visc > 0 (got " +
                                 std::to_string(c_mass) + ", " + std::to_string(c_visc) + ")");
@@ -72,34 +76,6 @@ StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& d
   b0y_ = restrict_columns(ops.divergence_y());
   b0xt_ = b0x_.transpose();
   b0yt_ = b0y_.transpose();
-  // The pressure Laplacian of the preconditioner: Neumann with node 0 pinned (its kernel is the
-  // constants) in a closed box; Dirichlet p = 0 at the outflow sides' pressure nodes in an open
-  // one (Cahouet & Chabard 1988 with the do-nothing condition).
-  const auto& kp = ops.pressure_stiffness();
-  const int n_p = static_cast<int>(kp.rows());
-  std::vector<int> reduced(static_cast<std::size_t>(n_p), -1);
-  for (int q = 0; q < n_p; ++q) {
-    const bool pinned = open_ ? pressure_outflow[static_cast<std::size_t>(q)] != 0 : q == 0;
-    if (pinned) continue;
-    reduced[static_cast<std::size_t>(q)] = static_cast<int>(free_p_.size());
-    free_p_.push_back(q);
-  }
-  std::vector<Eigen::Triplet<double>> t;
-  for (int r = 0; r < n_p; ++r) {
-    const int rr = reduced[static_cast<std::size_t>(r)];
-    if (rr < 0) continue;
-    for (FluidOperators::Matrix::InnerIterator it(kp, r); it; ++it) {
-      const int cc = reduced[static_cast<std::size_t>(it.col())];
-      if (cc >= 0 && cc <= rr) t.emplace_back(rr, cc, it.value());
-    }
-  }
-  const auto n_free = static_cast<Eigen::Index>(free_p_.size());
-  Eigen::SparseMatrix<double> kp_pinned(n_free, n_free);
-  kp_pinned.setFromTriplets(t.begin(), t.end());
-  kp_llt_.compute(kp_pinned);
-  if (kp_llt_.info() != Eigen::Success) {
-    throw FluidFailure("Stokes preconditioner: Cholesky of the pressure Laplacian failed");
-  }
 }
 
 void StokesSolver::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
@@ -108,12 +84,9 @@ void StokesSolver::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) co
   // Cahouet & Chabard 1988: z = c_mass K_p^{-1} r + c_visc M_p^{-1} r.
   z = c_visc_ * rr.cwiseQuotient(ops_.pressure_lumped_mass());
   if (c_mass_ > 0.0) {
-    const auto n_free = static_cast<Eigen::Index>(free_p_.size());
-    Eigen::VectorXd rf(n_free);
-    for (Eigen::Index k = 0; k < n_free; ++k) rf[k] = rr[free_p_[static_cast<std::size_t>(k)]];
-    const Eigen::VectorXd y = kp_llt_.solve(rf);
-    for (Eigen::Index k = 0; k < n_free; ++k)
-      z[free_p_[static_cast<std::size_t>(k)]] += c_mass_ * y[k];
+    Eigen::VectorXd y;
+    poisson_.solve(rr, y);
+    z += c_mass_ * y;
   }
   gauge(z);
 }
@@ -256,9 +229,7 @@ std::size_t StokesSolver::memory_bytes() const {
     return static_cast<std::size_t>(m.nonZeros()) * (sizeof(double) + sizeof(int));
   };
   return block_->memory_bytes() + bytes(b0x_) + bytes(b0y_) + bytes(b0xt_) + bytes(b0yt_) +
-         bytes(bdx_) + bytes(bdy_) +
-         static_cast<std::size_t>(kp_llt_.matrixL().nestedExpression().nonZeros()) *
-             (sizeof(double) + sizeof(int));
+         bytes(bdx_) + bytes(bdy_) + poisson_.memory_bytes();
 }
 
 }  // namespace dlm::fluid

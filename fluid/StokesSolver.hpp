@@ -12,7 +12,8 @@
 /// Linear solver: Uzawa / preconditioned conjugate gradient on the pressure Schur complement
 /// S = B A^{-1} B^T (Glowinski 2003, Handbook of Numer. Anal. IX, Sec. 21), preconditioned by
 /// Cahouet & Chabard (1988): P^{-1} = c_mass K_p^{-1} + c_visc M_p^{-1} (K_p the Neumann
-/// Laplacian on the pressure mesh, factored once with one node pinned; M_p lumped). Its
+/// Laplacian on the pressure mesh: a separable fast solver in a closed box, else factored once;
+/// PressurePoissonSolver.hpp; M_p lumped). Its
 /// iteration count is independent of h and of dt. Each iteration applies A^{-1} once
 /// (VelocityBlockSolver: sparse Cholesky factored once, or multigrid-CG to the relative
 /// residual inner_tol_ratio * tol: an inexact Uzawa whose outer iteration stays consistent
@@ -29,6 +30,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "fluid/FluidOperators.hpp"
+#include "fluid/PressurePoissonSolver.hpp"
 #include "fluid/VelocityBlockSolver.hpp"
 
 namespace dlm::fluid {
@@ -84,10 +86,8 @@ class StokesSolver {
   FluidOperators::Matrix bdy_;
   FluidOperators::Matrix b0xt_;  // transposes, n_I x n_p (row-major for parallel products)
   FluidOperators::Matrix b0yt_;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>
-      kp_llt_;               // K_p on free_p_ (node 0 or the outflow nodes pinned)
-  bool open_ = false;        // an outflow side: p has no kernel, no zero mean
-  std::vector<int> free_p_;  // pressure nodes of K_p's rows
+  PressurePoissonSolver poisson_;  // K_p^{-1} of the preconditioner
+  bool open_ = false;              // an outflow side: p has no kernel, no zero mean
   /// Removes the constants in a closed box (the kernel of B0^T); nothing in an open one.
   void gauge(Eigen::VectorXd& v) const;
 };

@@ -11,6 +11,7 @@
 #include "fluid/FluidOperators.hpp"
 #include "fluid/FluidSolver.hpp"
 #include "fluid/MemoryEstimate.hpp"
+#include "fluid/PressurePoissonSolver.hpp"
 #include "fluid/Rheology.hpp"
 #include "fluid/StructuredMesh.hpp"
 
@@ -378,6 +379,42 @@ TEST(VelocityBlock, MultigridMatchesCholeskyToSolverTolerance) {
       EXPECT_LT(du / u_scale, 1e-8);
       EXPECT_LT(dp, 1e-8);
     }
+}
+
+TEST(PressurePoisson, FastSolverIsExactOnClosedAndPeriodicBoxes) {
+  // The separable solver (PressurePoissonSolver.hpp) against the assembled K_p: K_p y = r to
+  // round-off for a random zero-sum r, and the same solution, up to a constant, as the Cholesky
+  // fallback (node 0 pinned), on walled, x-, y- and doubly periodic boxes with nx != ny and cell
+  // counts that are not powers of two. With an outflow side it falls back to Cholesky.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const std::array<bool, 2> periodic :
+       {std::array<bool, 2>{false, false}, std::array<bool, 2>{true, false},
+        std::array<bool, 2>{false, true}, std::array<bool, 2>{true, true}}) {
+    const StructuredMesh v(1.5, 1.0, 1.0 / 20, periodic), p(1.5, 1.0, 1.0 / 10, periodic);
+    const FluidOperators ops(v, p);
+    const PressurePoissonSolver fast(ops, {});
+    ASSERT_TRUE(fast.fast());
+    const auto n = ops.pressure_stiffness().rows();
+    Eigen::VectorXd r(n);
+    for (Eigen::Index k = 0; k < n; ++k) r[k] = u(rng);
+    r.array() -= r.mean();
+    Eigen::VectorXd y;
+    fast.solve(r, y);
+    const double res = (ops.pressure_stiffness() * y - r).cwiseAbs().maxCoeff();
+    // The Cholesky path: a fixed node set that is empty but for node 0 gives the pinned solve.
+    std::vector<char> pin(static_cast<std::size_t>(n), 0);
+    pin[0] = 1;
+    const PressurePoissonSolver chol(ops, pin);
+    ASSERT_FALSE(chol.fast());
+    Eigen::VectorXd yc;
+    chol.solve(r, yc);
+    const Eigen::VectorXd d = (y.array() - y.mean()) - (yc.array() - yc.mean());
+    std::printf("periodic %d%d: |K y - r| %.1e, |y_fast - y_cholesky| / |y| %.1e\n", periodic[0],
+                periodic[1], res, d.cwiseAbs().maxCoeff() / yc.cwiseAbs().maxCoeff());
+    EXPECT_LT(res, 1e-12);
+    EXPECT_LT(d.cwiseAbs().maxCoeff(), 1e-12 * yc.cwiseAbs().maxCoeff());
+  }
 }
 
 TEST(VelocityBlock, AutoChoosesAndRejectsUnknownMethod) {
