@@ -70,6 +70,40 @@ double dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return a.dot(b);
 }
 
+/// Dot products over [begin, end) accumulated in four interleaved partial sums each, so that the
+/// additions do not form one chain of dependent floating-point operations (the loop then runs
+/// at the adder's throughput, not its latency). N = 1: a . b; N = 2: a . b and b . c.
+template <int N>
+struct PartialSums {
+  std::array<std::array<double, 4>, N> acc{};
+  template <class A, class B>
+  void add(const A* a, const B* b, Eigen::Index begin, Eigen::Index end) {
+    static_assert(N == 1);
+    Eigen::Index k = begin;
+    for (; k + 4 <= end; k += 4)
+      for (int q = 0; q < 4; ++q) acc[0][q] += double(a[k + q]) * double(b[k + q]);
+    for (; k < end; ++k) acc[0][0] += double(a[k]) * double(b[k]);
+  }
+  template <class A, class B, class C>
+  void add(const A* a, const B* b, const C* c, Eigen::Index begin, Eigen::Index end) {
+    static_assert(N == 2);
+    Eigen::Index k = begin;
+    for (; k + 4 <= end; k += 4)
+      for (int q = 0; q < 4; ++q) {
+        acc[0][q] += double(a[k + q]) * double(b[k + q]);
+        acc[1][q] += double(b[k + q]) * double(c[k + q]);
+      }
+    for (; k < end; ++k) {
+      acc[0][0] += double(a[k]) * double(b[k]);
+      acc[1][0] += double(b[k]) * double(c[k]);
+    }
+  }
+  double sum(int i) const {
+    const auto& v = acc[static_cast<std::size_t>(i)];
+    return (v[0] + v[1]) + (v[2] + v[3]);
+  }
+};
+
 }  // namespace
 
 VelocityMultigrid::Level VelocityMultigrid::make_level(int nx, int ny, bool px, bool py) {
@@ -245,16 +279,17 @@ double VelocityMultigrid::apply_dot(const Level& l, Eigen::VectorXd& xv, Eigen::
   const double* __restrict x = xv.data();
   double* __restrict y = yv.data();
   const auto c = l.c;
-  double d = 0.0;
+  // Four partial sums: the reduction is not one chain of dependent additions (PartialSums).
+  PartialSums<1> d;
   for (int j = 1; j <= l.j_hi; ++j) {
     const int e = j * s + l.i_hi + 1;
     for (int k = j * s + 1; k < e; ++k) {
       y[k] = c[0] * x[k] + c[1] * x[k - 1] + c[2] * x[k + 1] + c[3] * x[k - s] + c[4] * x[k + s] +
              c[5] * x[k - s - 1] + c[6] * x[k + s + 1];
-      d += x[k] * y[k];
     }
+    d.add(x, y, j * s + 1, e);
   }
-  return d;
+  return d.sum(0);
 }
 
 void VelocityMultigrid::residual(const Level& l, Eigen::VectorXd& xv, const Eigen::VectorXd& bv,
@@ -385,12 +420,10 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
     const float* __restrict z = w.x[0].data();
     double* __restrict pp = p.data();
     const double* __restrict qq0 = q.data();
-    double rz_new = 0.0;
-    double zq = 0.0;
-    for (Eigen::Index k = 0; k < m; ++k) {
-      rz_new += rr[k] * z[k];
-      zq += z[k] * qq0[k];
-    }
+    PartialSums<2> dots;
+    dots.add(rr, z, qq0, 0, m);
+    const double rz_new = dots.sum(0);
+    const double zq = dots.sum(1);
     // Flexible (Polak-Ribiere) beta = z_{k+1}.(r_{k+1} - r_k) / (z_k.r_k), with
     // r_k - r_{k+1} = a_k A p_k (Notay 2000, SIAM J. Sci. Comput. 22, Eq. 2.3).
     const double beta = it == 0 ? 0.0 : -a_prev * zq / rz;
@@ -406,13 +439,13 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
     double* __restrict uu = u.data();
     double* __restrict rw = r.data();
     const double* __restrict qq = q.data();
-    double rr2 = 0.0;
     for (Eigen::Index k = 0; k < m; ++k) {
       uu[k] += a * pp[k];
       rw[k] -= a * qq[k];
-      rr2 += rw[k] * rw[k];
     }
-    r_norm = std::sqrt(rr2);
+    PartialSums<1> rr2;
+    rr2.add(rw, rw, 0, m);
+    r_norm = std::sqrt(rr2.sum(0));
     ++it;
   }
   for (Eigen::Index k = 0; k < n_i; ++k) xi[k] = u[interior_[k]];
