@@ -29,7 +29,8 @@ int component_threads() {
 
 VelocityBlockSolver::VelocityBlockSolver(const FluidOperators& ops,
                                          const std::vector<char>& dirichlet, double c_mass,
-                                         double c_visc, bool multigrid, double tol)
+                                         double c_visc, bool multigrid, double tol,
+                                         double cg_max_condition)
     : c_mass_(c_mass), c_visc_(c_visc), to_interior_(dirichlet.size(), -1), tol_(tol) {
   for (std::size_t n = 0; n < dirichlet.size(); ++n) {
     if (dirichlet[n]) continue;
@@ -56,7 +57,8 @@ VelocityBlockSolver::VelocityBlockSolver(const FluidOperators& ops,
     a_id_.setFromTriplets(t.begin(), t.end());
     a_id_.makeCompressed();
   }
-  if (multigrid) mg_ = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc);
+  if (multigrid)
+    mg_ = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc, cg_max_condition);
   if (mg_) return;  // no factor needed
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<std::size_t>(a_full_.nonZeros()));
@@ -200,9 +202,10 @@ VelocitySolverRegistry::Entry entry(std::string name, std::string description,
             const double n_interior =
                 static_cast<double>(std::count(dirichlet.begin(), dirichlet.end(), 0));
             const double ratio = p.has("inner_tol_ratio") ? p.number("inner_tol_ratio") : 1e-2;
+            const double cg = p.has("cg_max_condition") ? p.number("cg_max_condition") : 0.0;
             return std::make_unique<VelocityBlockSolver>(ops, dirichlet, c_mass, c_visc,
                                                          want(p, n_interior, c_mass),
-                                                         std::max(ratio * solver_tol, 1e-14));
+                                                         std::max(ratio * solver_tol, 1e-14), cg);
           },
           std::move(info)};
 }
@@ -211,9 +214,14 @@ VelocitySolverRegistry::Entry entry(std::string name, std::string description,
 const VelocitySolverRegistry& velocity_solver_registry() {
   static const VelocitySolverRegistry registry(
       "velocity solver", "fluid.velocity_solver",
-      {entry("auto", "multigrid-CG where the mesh allows it and it is large, else sparse Cholesky",
+      {entry("auto",
+             "where the mesh allows it and it is large: CG with the diagonal for a "
+             "well-conditioned block, else multigrid-CG; otherwise sparse Cholesky",
              {core::integer("multigrid_min_nodes", 20000, 0, 1000000000,
                             "unknowns per component from which multigrid is used"),
+              core::number("cg_max_condition", 6.0, 0.0, 1e12, "",
+                           "a block whose condition bound is at most this is solved by CG "
+                           "with the diagonal instead of multigrid-CG (0: never)"),
               inner_tol_ratio_spec()},
              {[](const core::Parameters& p, double n_interior, double c_mass) {
                return c_mass > 0.0 &&

@@ -13,10 +13,14 @@
 ///    memory, solves to a relative residual `tol` from an initial guess (3-8 iterations per
 ///    solve, each ~8 bandwidth-bound passes over the fine vectors; bench/fluid). Needs a uniform
 ///    mesh with every boundary node Dirichlet.
-///  - "auto": multigrid when it applies, c_mass > 0 and n_interior >= multigrid_min_nodes
-///    (below that the Cholesky factor is small and cheap); else Cholesky.
-/// Parameters: multigrid_min_nodes ("auto"), inner_tol_ratio ("auto", "multigrid": the
-/// multigrid solves stop at inner_tol_ratio x the fluid's solver_tol, floored at 1e-14).
+///  - "auto": the structured path when it applies, c_mass > 0 and n_interior >=
+///    multigrid_min_nodes (below that the Cholesky factor is small and cheap); else Cholesky.
+///    On the structured path a block whose condition bound is at most cg_max_condition (a
+///    mass-dominated block, c_visc / (c_mass h^2) small) is solved by CG with the diagonal
+///    instead of multigrid-CG (VelocityMultigrid.hpp), the rest by multigrid-CG.
+/// Parameters: multigrid_min_nodes, cg_max_condition ("auto"), inner_tol_ratio ("auto",
+/// "multigrid": the iterative solves stop at inner_tol_ratio x the fluid's solver_tol, floored
+/// at 1e-14).
 
 #include <array>
 #include <functional>
@@ -37,12 +41,13 @@ namespace dlm::fluid {
 
 class VelocityBlockSolver {
  public:
-  /// `dirichlet[n]` != 0 marks prescribed velocity nodes. `multigrid`: use the multigrid path
-  /// where the mesh allows it (else Cholesky); `tol`: relative residual of the multigrid solves.
+  /// `dirichlet[n]` != 0 marks prescribed velocity nodes. `multigrid`: use the structured
+  /// (multigrid or, below `cg_max_condition`, diagonal-CG) path where the mesh allows it (else
+  /// Cholesky); `tol`: relative residual of the iterative solves.
   /// Throws FluidFailure if a factorisation fails (c_mass, c_visc must be >= 0 and not both 0;
   /// checked by the caller). Scenes build it by name: make_velocity_block_solver().
   VelocityBlockSolver(const FluidOperators& ops, const std::vector<char>& dirichlet, double c_mass,
-                      double c_visc, bool multigrid, double tol);
+                      double c_visc, bool multigrid, double tol, double cg_max_condition = 0.0);
 
   int n_nodes() const { return static_cast<int>(to_interior_.size()); }
   int n_interior() const { return static_cast<int>(interior_.size()); }
@@ -64,8 +69,10 @@ class VelocityBlockSolver {
   Eigen::VectorXd restrict(const Eigen::VectorXd& full) const;
   void extend(const Eigen::VectorXd& interior, Eigen::VectorXd& full) const;
 
-  /// True if the multigrid-CG path is in use (false: Cholesky).
+  /// True if the structured iterative path is in use (false: Cholesky).
   bool uses_multigrid() const { return mg_ != nullptr; }
+  /// True if that path solves by CG with the diagonal (a well-conditioned block).
+  bool uses_diagonal_cg() const { return mg_ && mg_->diagonal_only(); }
   /// Relative tolerance of the multigrid solves.
   double tolerance() const { return tol_; }
 

@@ -1,8 +1,10 @@
 #include "fluid/VelocityMultigrid.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 
 #include "fluid/FluidFailure.hpp"
@@ -104,6 +106,29 @@ struct PartialSums {
   }
 };
 
+/// Upper bound of the condition number of a symmetric 7-point stencil (centre, +-x, +-y,
+/// +-(x+y)): the ratio of the largest to the smallest value of its symbol
+/// f(a, b) = c0 + 2 c1 cos a + 2 c3 cos b + 2 c5 cos(a + b), sampled on a 129 x 257 grid of
+/// [0, pi] x [-pi, pi] (f(-a, -b) = f(a, b)). The eigenvalues of the operator with walls or
+/// periodic sides lie within the symbol's range (Boettcher & Grudsky 2005, Spectral Properties
+/// of Banded Toeplitz Matrices, Ch. 1), so this is their spread up to the sampling. Infinite
+/// if the symbol is not positive.
+double condition_bound(const std::array<double, 7>& c) {
+  const double pi = std::acos(-1.0);
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = 0.0;
+  for (int i = 0; i <= 128; ++i)
+    for (int j = -128; j <= 128; ++j) {
+      const double a = pi * i / 128.0;
+      const double b = pi * j / 128.0;
+      const double f =
+          c[0] + 2.0 * c[1] * std::cos(a) + 2.0 * c[3] * std::cos(b) + 2.0 * c[5] * std::cos(a + b);
+      lo = std::min(lo, f);
+      hi = std::max(hi, f);
+    }
+  return lo > 0.0 ? hi / lo : std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
 
 VelocityMultigrid::Level VelocityMultigrid::make_level(int nx, int ny, bool px, bool py) {
@@ -139,7 +164,8 @@ void VelocityMultigrid::fill_ghosts(const Level& l, V& v) {
 
 std::unique_ptr<VelocityMultigrid> VelocityMultigrid::try_build(const FluidOperators& ops,
                                                                 const std::vector<char>& dirichlet,
-                                                                double c_mass, double c_visc) {
+                                                                double c_mass, double c_visc,
+                                                                double cg_max_condition) {
   const int n = static_cast<int>(dirichlet.size());
   const auto [nx, ny] = ops.cells();
   const auto [px, py] = ops.periodicity();
@@ -164,6 +190,25 @@ std::unique_ptr<VelocityMultigrid> VelocityMultigrid::try_build(const FluidOpera
   if (!uniform_stencil(ops.mass(), grid, interior_nodes.front(), interior_nodes, cm) ||
       !uniform_stencil(ops.stiffness(), grid, interior_nodes.front(), interior_nodes, ck)) {
     return nullptr;
+  }
+  // A well-conditioned block (mass-dominated at the mesh scale): CG with the diagonal, no
+  // hierarchy (header).
+  {
+    std::array<double, 7> c{};
+    for (int k = 0; k < 7; ++k) c[k] = c_mass * cm[k] + c_visc * ck[k];
+    mg->condition_ = condition_bound(c);
+    if (mg->condition_ <= cg_max_condition) {
+      Level l = make_level(nx, ny, px, py);
+      l.c = c;
+      if (!(l.c[0] > 0.0)) return nullptr;
+      l.inv_diag = 1.0 / l.c[0];
+      mg->levels_.push_back(l);
+      mg->diagonal_only_ = true;
+      const Eigen::Index m0 = static_cast<Eigen::Index>(l.s) * l.rows;
+      for (Workspace& w : mg->work_)
+        for (Eigen::VectorXd* v : {&w.r, &w.p, &w.q, &w.u}) *v = Eigen::VectorXd::Zero(m0);
+      return mg;
+    }
   }
   // Levels: Galerkin coarse stencils = rediscretised ones, mass x 4 per coarsening (header).
   double mass_scale = 1.0;
@@ -292,6 +337,42 @@ double VelocityMultigrid::apply_dot(const Level& l, Eigen::VectorXd& xv, Eigen::
   return d.sum(0);
 }
 
+double VelocityMultigrid::direction_apply_dot(const Level& l, const Eigen::VectorXd& rv,
+                                              double beta, Eigen::VectorXd& pv,
+                                              Eigen::VectorXd& qv) {
+  // p = r + beta p (beta < 0: p = r), then q = A p and p . q. With walls in one pass: p is
+  // updated one row ahead of the stencil, which reads rows j - 1, j, j + 1 (the boundary rows
+  // and columns stay zero). Periodic: two passes (the ghosts need the whole updated vector).
+  const int s = l.s;
+  const double* __restrict r = rv.data();
+  double* __restrict p = pv.data();
+  auto update = [&](Eigen::Index begin, Eigen::Index end) {
+    if (beta < 0.0) {
+      for (Eigen::Index k = begin; k < end; ++k) p[k] = r[k];
+    } else {
+      for (Eigen::Index k = begin; k < end; ++k) p[k] = r[k] + beta * p[k];
+    }
+  };
+  if (l.px || l.py) {
+    update(0, pv.size());
+    return apply_dot(l, pv, qv);
+  }
+  double* __restrict y = qv.data();
+  const auto c = l.c;
+  PartialSums<1> d;
+  update(s + 1, s + l.i_hi + 1);
+  for (int j = 1; j <= l.j_hi; ++j) {
+    if (j < l.j_hi) update((j + 1) * s + 1, (j + 1) * s + l.i_hi + 1);
+    const int e = j * s + l.i_hi + 1;
+    for (int k = j * s + 1; k < e; ++k) {
+      y[k] = c[0] * p[k] + c[1] * p[k - 1] + c[2] * p[k + 1] + c[3] * p[k - s] + c[4] * p[k + s] +
+             c[5] * p[k - s - 1] + c[6] * p[k + s + 1];
+    }
+    d.add(p, y, j * s + 1, e);
+  }
+  return d.sum(0);
+}
+
 void VelocityMultigrid::residual(const Level& l, Eigen::VectorXd& xv, const Eigen::VectorXd& bv,
                                  Eigen::VectorXd& rv) {
   fill_ghosts(l, xv);
@@ -400,6 +481,54 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
   }
   residual(l, u, q, r);  // r = b - A u (boundary entries 0)
   double r_norm = std::sqrt(dot(r, r));
+  if (diagonal_only_) {
+    // CG; the diagonal is a constant, so the preconditioned iteration is plain CG (Hestenes &
+    // Stiefel 1952) on A: iterations ~ sqrt(condition) / 2 ln(2 / tol).
+    const int cap = std::max(max_iterations,
+                             static_cast<int>(std::sqrt(condition_) * std::log(2.0 / tol)) + 10);
+    const Eigen::Index m = r.size();
+    double rr = r_norm * r_norm;
+    int it = 0;
+    double beta = -1.0;  // first iteration: p = r
+    while (r_norm > tol * b_norm) {
+      if (it >= cap || !std::isfinite(r_norm)) {
+        throw FluidFailure("velocity block (Eqs. 28/29): CG did not converge in " +
+                           std::to_string(it) + " iterations (residual ratio " +
+                           std::to_string(r_norm / b_norm) + ", tolerance " + std::to_string(tol) +
+                           ")");
+      }
+      const double pq = direction_apply_dot(l, r, beta, p, q);  // p = r + beta p; q = A p
+      if (!(pq > 0.0)) {
+        throw FluidFailure(
+            "velocity block (Eqs. 28/29): CG breakdown (p.Ap = " + std::to_string(pq) + ")");
+      }
+      const double a = rr / pq;
+      double* __restrict uu = u.data();
+      double* __restrict rw = r.data();
+      const double* __restrict pp = p.data();
+      const double* __restrict qq = q.data();
+      std::array<double, 4> acc{};  // ||r||^2 in four partial sums (PartialSums)
+      Eigen::Index k = 0;
+      for (; k + 4 <= m; k += 4)
+        for (int q4 = 0; q4 < 4; ++q4) {
+          uu[k + q4] += a * pp[k + q4];
+          rw[k + q4] -= a * qq[k + q4];
+          acc[q4] += rw[k + q4] * rw[k + q4];
+        }
+      for (; k < m; ++k) {
+        uu[k] += a * pp[k];
+        rw[k] -= a * qq[k];
+        acc[0] += rw[k] * rw[k];
+      }
+      const double rr_new = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+      beta = rr_new / rr;
+      rr = rr_new;
+      r_norm = std::sqrt(rr);
+      ++it;
+    }
+    for (Eigen::Index k = 0; k < n_i; ++k) xi[k] = u[interior_[k]];
+    return it;
+  }
   int it = 0;
   double rz = 0.0;
   double a_prev = 0.0;
@@ -459,8 +588,9 @@ std::size_t VelocityMultigrid::memory_bytes() const {
       for (const Eigen::VectorXf& v : *vs) b += sizeof(float) * static_cast<std::size_t>(v.size());
     b += 5 * sizeof(double) * static_cast<std::size_t>(w.r.size());
   }
-  b += static_cast<std::size_t>(coarse_llt_.matrixL().nestedExpression().nonZeros()) *
-       (sizeof(double) + sizeof(int));
+  if (!diagonal_only_)
+    b += static_cast<std::size_t>(coarse_llt_.matrixL().nestedExpression().nonZeros()) *
+         (sizeof(double) + sizeof(int));
   return b;
 }
 

@@ -31,6 +31,15 @@
 ///    flexible (Polak-Ribiere) CG, Notay (2000), SIAM J. Sci. Comput. 22.
 ///  - Outer: PCG, stop when ||b - A x||_2 <= tol ||b||_2 (recursive residual), from the initial
 ///    guess passed in. Rate per iteration ~0.05-0.1, independent of h, dt and eta.
+///  - Well-conditioned blocks: where c_visc / (c_mass h^2) is small (the seed's DKT fluid:
+///    eta dt / h^2 ~ 1) the block is mass-dominated at the mesh scale and its condition number
+///    is a few units, bounded from the stencil's symbol (condition()); the coarse levels then
+///    add little, and below `cg_max_condition` no hierarchy is built: the solve is CG with the
+///    (constant) diagonal, in double: each iteration is one fused pass (direction update,
+///    stencil, p.Ap) and one update pass (u, r, ||r||), about 0.4 of a multigrid iteration,
+///    at a rate (sqrt(k) - 1) / (sqrt(k) + 1) per iteration. At k = 4 (Case A's block) it takes
+///    1.9x the multigrid iterations for 0.8x the time (bench_fluid solvers); the iterations grow
+///    like sqrt(k), so the two break even near k = 6, the default threshold.
 /// Vectors inside are padded to all mesh nodes (zero at the Dirichlet nodes), so the stencil
 /// needs no boundary test. Two independent workspaces let the two velocity components run in
 /// parallel (one thread each); each solve is serial, so results do not depend on thread count.
@@ -52,11 +61,18 @@ class VelocityMultigrid {
   /// Builds the hierarchy, or returns null if the mesh is not a uniform structured grid with
   /// exactly its boundary nodes Dirichlet, or if it cannot be coarsened at least once.
   /// c_mass >= 0, c_visc >= 0, not both zero (checked by the caller).
+  /// cg_max_condition: if the block's condition bound (condition()) is at most this, no
+  /// hierarchy is built and the solves are CG with the diagonal (0: always multigrid).
   static std::unique_ptr<VelocityMultigrid> try_build(const FluidOperators& ops,
                                                       const std::vector<char>& dirichlet,
-                                                      double c_mass, double c_visc);
+                                                      double c_mass, double c_visc,
+                                                      double cg_max_condition = 0.0);
 
   int n_levels() const { return static_cast<int>(levels_.size()); }
+  /// True if the solves are CG with the diagonal (a well-conditioned block), false: multigrid.
+  bool diagonal_only() const { return diagonal_only_; }
+  /// Upper bound of the fine block's condition number, from its stencil's symbol.
+  double condition() const { return condition_; }
   /// Solves A_II x = b for component slot `c` (0 or 1: the workspace; slots may run
   /// concurrently). b, x are interior vectors (Dirichlet nodes dropped, node order); x holds the
   /// initial guess on entry if it has the right size (else zero). Returns the PCG iterations.
@@ -102,6 +118,9 @@ class VelocityMultigrid {
                           Eigen::VectorXf& r);
   /// y = A x, returns x . y.
   static double apply_dot(const Level& l, Eigen::VectorXd& x, Eigen::VectorXd& y);
+  /// p = r + beta p (beta < 0: p = r), y = A p; returns p . q (fused with walls).
+  static double direction_apply_dot(const Level& l, const Eigen::VectorXd& r, double beta,
+                                    Eigen::VectorXd& p, Eigen::VectorXd& q);
   static void residual(const Level& l, Eigen::VectorXd& x, const Eigen::VectorXd& b,
                        Eigen::VectorXd& r);
   static void restrict_to(const Level& fine, Eigen::VectorXf& rf, const Level& coarse,
@@ -117,6 +136,8 @@ class VelocityMultigrid {
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>
       coarse_llt_;
   mutable std::array<Workspace, 2> work_;
+  bool diagonal_only_ = false;
+  double condition_ = 0.0;
 };
 
 }  // namespace dlm::fluid

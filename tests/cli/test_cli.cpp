@@ -522,9 +522,13 @@ TEST(Runs, EveryShippedSceneRunsTwoSteps) {
 
 TEST(Runs, DktRegressionOnACoarseMeshMatchesTheDocumentedRun) {
   // docs/validation.md, "Regression": configs/dkt_case_a.json on the 1/48 mesh (particle mesh
-  // and range 1/32) to t = 1.2 s, through drafting into kissing. Numbers of that run at commit
-  // c62d6b8+ (x, y, u, v of both disks at t = 1.2 s); tolerance 1e-6 relative, far above the
-  // solver tolerances (1 and 2 threads agree bit for bit) and far below any physics change.
+  // and range 1/32) to t = 1.2 s, through drafting into kissing. Numbers of that run (x, y, u, v
+  // of both disks at t = 1.2 s) with the default solvers, which on this mesh solve the velocity
+  // blocks by CG with the diagonal (condition bound 1.6); tolerance 1e-6 relative. This guards
+  // the solver path, not the physics: fluid.solver_tol = 1e-8 itself leaves 1.8e-4 cm/s in v
+  // here (against a 1e-10 run), and multigrid-CG at 1e-8 (the numbers before the diagonal-CG
+  // path, commit c62d6b8+) differs from these by 3.3e-6 cm/s; at 1e-10 the two paths agree to
+  // 5e-9. 1 and 2 threads agree bit for bit.
   const fs::path out = run_dir("dkt_regression");
   const Result r =
       run("run " + std::string(DLMFD_SOURCE_DIR) + "/configs/dkt_case_a.json --quiet --out " +
@@ -538,8 +542,8 @@ TEST(Runs, DktRegressionOnACoarseMeshMatchesTheDocumentedRun) {
   const auto& b = rows[rows.size() - 1];
   EXPECT_DOUBLE_EQ(a[0], 1.2);
   const double expected[2][4] = {
-      {0.98545836118103902, 5.9153223851035852, -0.025638037101638762, -1.55989170084717},
-      {0.97605563948969254, 5.6839901029772273, -0.055297791356424611, -1.4054547765238987}};
+      {0.98545835962943762, 5.9153223112034317, -0.025638373646096009, -1.5598950330521428},
+      {0.97605564248379195, 5.6839901688206558, -0.055297521180005006, -1.4054518208330253}};
   for (int k = 0; k < 2; ++k) {
     const auto& row = k == 0 ? a : b;
     const double got[4] = {row[2], row[3], row[5], row[6]};

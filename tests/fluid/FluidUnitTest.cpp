@@ -329,15 +329,22 @@ namespace dlm::fluid {
 namespace {
 
 /// Runs n steps of a lid-driven box under gravity with the given velocity-block solver.
+/// method "cg": "auto" on the structured path with the diagonal-CG threshold raised so that it
+/// is taken whatever the block's condition.
 FluidState run_box(const std::string& method, double eta, double dt, int n_steps,
-                   bool* used_multigrid, std::array<bool, 2> periodic = {false, false}) {
+                   bool* used_multigrid, std::array<bool, 2> periodic = {false, false},
+                   bool* used_cg = nullptr) {
   FluidOptions o = small_box(1.0, 2.0, 1.0 / 32);
   o.periodic = periodic;
   o.viscosity = eta;
   o.gravity = {0.0, -981.0};
   o.walls[static_cast<int>(Side::top)].u = 1.0;
   o.solver_tol = 1e-10;
-  o.velocity_solver.name = method;
+  o.velocity_solver.name = method == "cg" ? "auto" : method;
+  if (method == "cg") {
+    o.velocity_solver.parameters.set("multigrid_min_nodes", 0);
+    o.velocity_solver.parameters.set("cg_max_condition", 1e12);
+  }
   o.n_threads = 1;
   FluidSolver s(o, dt);
   s.set_initial_velocity([](double x, double y) -> std::array<double, 2> {
@@ -350,6 +357,7 @@ FluidState run_box(const std::string& method, double eta, double dt, int n_steps
     s.advection_step(n * dt);
   }
   *used_multigrid = s.stokes_solver().velocity_block().uses_multigrid();
+  if (used_cg) *used_cg = s.stokes_solver().velocity_block().uses_diagonal_cg();
   return s.state();
 }
 
@@ -364,20 +372,29 @@ TEST(VelocityBlock, MultigridMatchesCholeskyToSolverTolerance) {
     for (const auto& [eta, dt] : {std::pair{0.01, 0.01}, std::pair{1.0, 0.01}}) {
       bool mg = false;
       bool chol = true;
+      bool cg_structured = false;
+      bool cg = false;
+      bool mg_is_cg = true;
       const FluidState a = run_box("cholesky", eta, dt, 4, &chol, periodic);
-      const FluidState b = run_box("multigrid", eta, dt, 4, &mg, periodic);
+      const FluidState b = run_box("multigrid", eta, dt, 4, &mg, periodic, &mg_is_cg);
+      const FluidState c = run_box("cg", eta, dt, 4, &cg_structured, periodic, &cg);
       EXPECT_FALSE(chol);
       EXPECT_TRUE(mg);
+      EXPECT_FALSE(mg_is_cg);
+      EXPECT_TRUE(cg_structured && cg);
       const double u_scale = std::max(a.ux.cwiseAbs().maxCoeff(), a.uy.cwiseAbs().maxCoeff());
-      const double du =
-          std::max((a.ux - b.ux).cwiseAbs().maxCoeff(), (a.uy - b.uy).cwiseAbs().maxCoeff());
-      const double dp = (a.p - b.p).cwiseAbs().maxCoeff() / a.p.cwiseAbs().maxCoeff();
-      std::printf(
-          "periodic %d%d eta %.2f dt %.2f: multigrid vs Cholesky max |du| / |u| %.2e, "
-          "|dp| / |p| %.2e\n",
-          periodic[0], periodic[1], eta, dt, du / u_scale, dp);
-      EXPECT_LT(du / u_scale, 1e-8);
-      EXPECT_LT(dp, 1e-8);
+      for (const auto& [name, x] : {std::pair<const char*, const FluidState*>{"multigrid", &b},
+                                    std::pair<const char*, const FluidState*>{"diagonal CG", &c}}) {
+        const double du =
+            std::max((a.ux - x->ux).cwiseAbs().maxCoeff(), (a.uy - x->uy).cwiseAbs().maxCoeff());
+        const double dp = (a.p - x->p).cwiseAbs().maxCoeff() / a.p.cwiseAbs().maxCoeff();
+        std::printf(
+            "periodic %d%d eta %.2f dt %.2f: %s vs Cholesky max |du| / |u| %.2e, "
+            "|dp| / |p| %.2e\n",
+            periodic[0], periodic[1], eta, dt, name, du / u_scale, dp);
+        EXPECT_LT(du / u_scale, 1e-8);
+        EXPECT_LT(dp, 1e-8);
+      }
     }
 }
 
@@ -426,6 +443,13 @@ TEST(VelocityBlock, AutoChoosesAndRejectsUnknownMethod) {
   o.velocity_solver.parameters.set("multigrid_min_nodes", 0);
   EXPECT_TRUE(FluidSolver(o, 0.01).stokes_solver().velocity_block().uses_multigrid());
   o.lx = 1.5;  // 96 x 64 cells
+  EXPECT_TRUE(FluidSolver(o, 0.01).stokes_solver().velocity_block().uses_multigrid());
+  // The diagonal-CG rule at h = 1/64, dt = 0.01: eta = 0.01 gives alpha eta / (rho h^2 / dt) =
+  // 0.2 and a condition bound of 2.1, below the default 6; eta = 1 gives 20 and about 160.
+  o.viscosity = 0.01;
+  EXPECT_TRUE(FluidSolver(o, 0.01).stokes_solver().velocity_block().uses_diagonal_cg());
+  o.viscosity = 1.0;
+  EXPECT_FALSE(FluidSolver(o, 0.01).stokes_solver().velocity_block().uses_diagonal_cg());
   EXPECT_TRUE(FluidSolver(o, 0.01).stokes_solver().velocity_block().uses_multigrid());
   o.h = 1.0 / 16;  // too small to coarsen below 1024 unknowns: Cholesky even if asked
   o.velocity_solver = {"multigrid", {}};
