@@ -2,8 +2,9 @@
 // rho 1, eta 0.01, g = -981, dt = 0.01), a printed table, never a timed assertion.
 //
 //   bench_fluid                      runs every (h, threads, rheology) row, each in its own
-//                                    process: Newtonian at h = 1/48, 1/96, 1/144, Oldroyd-B at
-//                                    1/96 (issue 7: its step cost relative to Newtonian)
+//                                    process: Newtonian at h = 1/48, 1/96, 1/144, 1/192 (the
+//                                    cost's growth with N), Oldroyd-B at 1/96 (issue 7: its step
+//                                    cost relative to Newtonian)
 //   bench_fluid <1/h> <threads> [n] [rheology] [velocity solver]
 //                                    one row: n timed steps (default 10) after 2 warm-up steps;
 //                                    rheology newtonian (default) or oldroyd-b (lambda_r = 3 s,
@@ -146,8 +147,8 @@ int main(int argc, char** argv) {
     int inv_h;
     const char* rheology;
   };
-  for (const Row row :
-       {Row{48, "newtonian"}, Row{96, "newtonian"}, Row{96, "oldroyd-b"}, Row{144, "newtonian"}}) {
+  for (const Row row : {Row{48, "newtonian"}, Row{96, "newtonian"}, Row{96, "oldroyd-b"},
+                        Row{144, "newtonian"}, Row{192, "newtonian"}}) {
     for (int threads : {1, 2}) {
       const std::string cmd = std::string(argv[0]) + " " + std::to_string(row.inv_h) + " " +
                               std::to_string(threads) + " 10 " + row.rheology;

@@ -528,13 +528,15 @@ TEST(Runs, DktRegressionOnACoarseMeshMatchesTheDocumentedRun) {
   // the solver path, not the physics: fluid.solver_tol = 1e-8 itself leaves 1.8e-4 cm/s in v
   // here (against a 1e-10 run), and multigrid-CG at 1e-8 (the numbers before the diagonal-CG
   // path, commit c62d6b8+) differs from these by 3.3e-6 cm/s; at 1e-10 the two paths agree to
-  // 5e-9. 1 and 2 threads agree bit for bit.
+  // 5e-9. The scene's own solver_tol (1e-7) is pinned back to 1e-8, the tolerance of these
+  // numbers. 1 and 2 threads agree bit for bit.
   const fs::path out = run_dir("dkt_regression");
   const Result r =
       run("run " + std::string(DLMFD_SOURCE_DIR) + "/configs/dkt_case_a.json --quiet --out " +
           out.string() +
           " --set fluid.h=0.020833333333333332 --set particles.mesh_h=0.03125"
-          " --set particles.collision.range=0.03125 --set time.end=1.2 --set output.every=10");
+          " --set particles.collision.range=0.03125 --set time.end=1.2 --set output.every=10"
+          " --set fluid.solver_tol=1e-8");
   ASSERT_EQ(r.code, 0) << r.output;
   const auto rows = read_trajectories(out / "particles.csv");
   ASSERT_GE(rows.size(), 2u);
