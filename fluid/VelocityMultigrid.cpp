@@ -72,6 +72,14 @@ double dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return a.dot(b);
 }
 
+/// The failure of an iteration that did not reach its tolerance.
+FluidFailure not_converged(const char* method, int iterations, double ratio, double tol) {
+  return FluidFailure(std::string("velocity block (Eqs. 28/29): ") + method +
+                      " did not converge in " + std::to_string(iterations) +
+                      " iterations (residual ratio " + std::to_string(ratio) + ", tolerance " +
+                      std::to_string(tol) + ")");
+}
+
 /// Dot products over [begin, end) accumulated in four interleaved partial sums each, so that the
 /// additions do not form one chain of dependent floating-point operations (the loop then runs
 /// at the adder's throughput, not its latency). N = 1: a . b; N = 2: a . b and b . c.
@@ -317,22 +325,29 @@ void VelocityMultigrid::first_sweep(const Level& l, Eigen::VectorXf& bv, Eigen::
   }
 }
 
+void VelocityMultigrid::stencil_row(const Level& l, const double* __restrict x,
+                                    double* __restrict y, int j) {
+  // y = A x on the unknowns of padded row j (7-point stencil; neighbours read in rows j +- 1).
+  const int s = l.s;
+  const auto& c = l.c;
+  const int e = j * s + l.i_hi + 1;
+  for (int k = j * s + 1; k < e; ++k) {
+    y[k] = c[0] * x[k] + c[1] * x[k - 1] + c[2] * x[k + 1] + c[3] * x[k - s] + c[4] * x[k + s] +
+           c[5] * x[k - s - 1] + c[6] * x[k + s + 1];
+  }
+}
+
 double VelocityMultigrid::apply_dot(const Level& l, Eigen::VectorXd& xv, Eigen::VectorXd& yv) {
   // y = A x and x . y in one pass.
   fill_ghosts(l, xv);
   const int s = l.s;
   const double* __restrict x = xv.data();
   double* __restrict y = yv.data();
-  const auto c = l.c;
   // Four partial sums: the reduction is not one chain of dependent additions (PartialSums).
   PartialSums<1> d;
   for (int j = 1; j <= l.j_hi; ++j) {
-    const int e = j * s + l.i_hi + 1;
-    for (int k = j * s + 1; k < e; ++k) {
-      y[k] = c[0] * x[k] + c[1] * x[k - 1] + c[2] * x[k + 1] + c[3] * x[k - s] + c[4] * x[k + s] +
-             c[5] * x[k - s - 1] + c[6] * x[k + s + 1];
-    }
-    d.add(x, y, j * s + 1, e);
+    stencil_row(l, x, y, j);
+    d.add(x, y, j * s + 1, j * s + l.i_hi + 1);
   }
   return d.sum(0);
 }
@@ -358,17 +373,12 @@ double VelocityMultigrid::direction_apply_dot(const Level& l, const Eigen::Vecto
     return apply_dot(l, pv, qv);
   }
   double* __restrict y = qv.data();
-  const auto c = l.c;
   PartialSums<1> d;
   update(s + 1, s + l.i_hi + 1);
   for (int j = 1; j <= l.j_hi; ++j) {
     if (j < l.j_hi) update((j + 1) * s + 1, (j + 1) * s + l.i_hi + 1);
-    const int e = j * s + l.i_hi + 1;
-    for (int k = j * s + 1; k < e; ++k) {
-      y[k] = c[0] * p[k] + c[1] * p[k - 1] + c[2] * p[k + 1] + c[3] * p[k - s] + c[4] * p[k + s] +
-             c[5] * p[k - s - 1] + c[6] * p[k + s + 1];
-    }
-    d.add(p, y, j * s + 1, e);
+    stencil_row(l, p, y, j);
+    d.add(p, y, j * s + 1, j * s + l.i_hi + 1);
   }
   return d.sum(0);
 }
@@ -492,10 +502,7 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
     double beta = -1.0;  // first iteration: p = r
     while (r_norm > tol * b_norm) {
       if (it >= cap || !std::isfinite(r_norm)) {
-        throw FluidFailure("velocity block (Eqs. 28/29): CG did not converge in " +
-                           std::to_string(it) + " iterations (residual ratio " +
-                           std::to_string(r_norm / b_norm) + ", tolerance " + std::to_string(tol) +
-                           ")");
+        throw not_converged("CG", it, r_norm / b_norm, tol);
       }
       const double pq = direction_apply_dot(l, r, beta, p, q);  // p = r + beta p; q = A p
       if (!(pq > 0.0)) {
@@ -535,10 +542,7 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
   const Eigen::Index m = r.size();
   while (r_norm > tol * b_norm) {
     if (it >= max_iterations || !std::isfinite(r_norm)) {
-      throw FluidFailure("velocity block (Eqs. 28/29): multigrid-CG did not converge in " +
-                         std::to_string(it) + " iterations (residual ratio " +
-                         std::to_string(r_norm / b_norm) + ", tolerance " + std::to_string(tol) +
-                         ")");
+      throw not_converged("multigrid-CG", it, r_norm / b_norm, tol);
     }
     // z = V(r) in single precision (a preconditioner: its rounding only perturbs it, which
     // the flexible beta below absorbs).

@@ -116,6 +116,8 @@ class VelocityMultigrid {
   /// From x = 0: x = omega D^-1 b and r = b - A x (one fused pass).
   static void first_sweep(const Level& l, Eigen::VectorXf& b, Eigen::VectorXf& x,
                           Eigen::VectorXf& r);
+  /// y = A x on the unknowns of padded row j (x's ghosts filled by the caller).
+  static void stencil_row(const Level& l, const double* x, double* y, int j);
   /// y = A x, returns x . y.
   static double apply_dot(const Level& l, Eigen::VectorXd& x, Eigen::VectorXd& y);
   /// p = r + beta p (beta < 0: p = r), y = A p; returns p . q (fused with walls).
