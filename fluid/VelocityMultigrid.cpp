@@ -200,23 +200,12 @@ std::unique_ptr<VelocityMultigrid> VelocityMultigrid::try_build(const FluidOpera
     return nullptr;
   }
   // A well-conditioned block (mass-dominated at the mesh scale): CG with the diagonal, no
-  // hierarchy (header).
+  // hierarchy beyond the fine level (header).
   {
     std::array<double, 7> c{};
     for (int k = 0; k < 7; ++k) c[k] = c_mass * cm[k] + c_visc * ck[k];
     mg->condition_ = condition_bound(c);
-    if (mg->condition_ <= cg_max_condition) {
-      Level l = make_level(nx, ny, px, py);
-      l.c = c;
-      if (!(l.c[0] > 0.0)) return nullptr;
-      l.inv_diag = 1.0 / l.c[0];
-      mg->levels_.push_back(l);
-      mg->diagonal_only_ = true;
-      const Eigen::Index m0 = static_cast<Eigen::Index>(l.s) * l.rows;
-      for (Workspace& w : mg->work_)
-        for (Eigen::VectorXd* v : {&w.r, &w.p, &w.q, &w.u}) *v = Eigen::VectorXd::Zero(m0);
-      return mg;
-    }
+    mg->diagonal_only_ = mg->condition_ <= cg_max_condition;
   }
   // Levels: Galerkin coarse stencils = rediscretised ones, mass x 4 per coarsening (header).
   double mass_scale = 1.0;
@@ -229,6 +218,7 @@ std::unique_ptr<VelocityMultigrid> VelocityMultigrid::try_build(const FluidOpera
     l.inv_diag = 1.0 / l.c[0];
     for (int k = 0; k < 7; ++k) l.cf[k] = static_cast<float>(l.c[k]);
     mg->levels_.push_back(l);
+    if (mg->diagonal_only_) break;
     // A periodic direction keeps >= 4 cells (distinct -1 and +1 neighbours on the next level).
     const bool can_coarsen = lx % 2 == 0 && ly % 2 == 0 && lx >= (px ? 8 : 4) && ly >= (py ? 8 : 4);
     const double unknowns = static_cast<double>(l.i_hi) * l.j_hi;
@@ -236,6 +226,12 @@ std::unique_ptr<VelocityMultigrid> VelocityMultigrid::try_build(const FluidOpera
     lx /= 2;
     ly /= 2;
     mass_scale *= 4.0;
+  }
+  if (mg->diagonal_only_) {
+    const Eigen::Index m0 = static_cast<Eigen::Index>(fine.s) * fine.rows;
+    for (Workspace& w : mg->work_)
+      for (Eigen::VectorXd* v : {&w.r, &w.p, &w.q, &w.u}) *v = Eigen::VectorXd::Zero(m0);
+    return mg;
   }
   if (mg->levels_.size() < 2) return nullptr;
   // Coarsest level: sparse Cholesky of its interior matrix (assembled from the stencil, the
