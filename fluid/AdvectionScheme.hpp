@@ -28,10 +28,20 @@ class AdvectionScheme {
   /// imposes the wall data). Throws std::invalid_argument on size mismatch or dt <= 0.
   void transport(const Eigen::VectorXd& ux, const Eigen::VectorXd& uy, double dt,
                  Eigen::VectorXd& out_x, Eigen::VectorXd& out_y) const;
+  /// The same for a field (fx, fy) carried along the characteristics of another frozen field
+  /// (wx, wy): out = f at the feet X_i of the trajectories of w through the nodes over dt. The
+  /// second-order time scheme (FluidSolver.hpp, "bdf2") needs it: its feet follow an
+  /// extrapolated velocity, and it carries u^{n-1} over 2 dt. transport(u, dt) is
+  /// transport_by(u, dt, u). Throws like transport.
+  void transport_by(const Eigen::VectorXd& wx, const Eigen::VectorXd& wy, double dt,
+                    const Eigen::VectorXd& fx, const Eigen::VectorXd& fy, Eigen::VectorXd& out_x,
+                    Eigen::VectorXd& out_y) const;
 
  protected:
   AdvectionScheme(const StructuredMesh& mesh) : mesh_(mesh) {}
-  virtual void do_transport(const Eigen::VectorXd& ux, const Eigen::VectorXd& uy, double dt,
+  /// out = f at the feet of the characteristics of the frozen field w over dt.
+  virtual void do_transport(const Eigen::VectorXd& wx, const Eigen::VectorXd& wy, double dt,
+                            const Eigen::VectorXd& fx, const Eigen::VectorXd& fy,
                             Eigen::VectorXd& out_x, Eigen::VectorXd& out_y) const = 0;
   const StructuredMesh& mesh_;
 };

@@ -67,18 +67,19 @@ std::array<double, 2> CharacteristicsAdvection::interpolate(const Eigen::VectorX
   return v;
 }
 
-void CharacteristicsAdvection::do_transport(const Eigen::VectorXd& ux, const Eigen::VectorXd& uy,
-                                            double dt, Eigen::VectorXd& out_x,
+void CharacteristicsAdvection::do_transport(const Eigen::VectorXd& wx, const Eigen::VectorXd& wy,
+                                            double dt, const Eigen::VectorXd& fx,
+                                            const Eigen::VectorXd& fy, Eigen::VectorXd& out_x,
                                             Eigen::VectorXd& out_y) const {
   const int n = mesh_.n_nodes();
 #pragma omp parallel for schedule(static) if (n > 20000)
   for (int node = 0; node < n; ++node) {
     const auto xy = mesh_.node_coordinates(node);
-    // RK2 (midpoint) foot of the characteristic, frozen field u^{n+1/3}.
-    const double xm = xy[0] - 0.5 * dt * ux[node];
-    const double ym = xy[1] - 0.5 * dt * uy[node];
-    const auto um = interpolate(ux, uy, xm, ym);
-    const auto u_foot = interpolate(ux, uy, xy[0] - dt * um[0], xy[1] - dt * um[1]);
+    // RK2 (midpoint) foot of the characteristic in the frozen field w (u^{n+1/3} in Eq. 29).
+    const double xm = xy[0] - 0.5 * dt * wx[node];
+    const double ym = xy[1] - 0.5 * dt * wy[node];
+    const auto wm = interpolate(wx, wy, xm, ym);
+    const auto u_foot = interpolate(fx, fy, xy[0] - dt * wm[0], xy[1] - dt * wm[1]);
     out_x[node] = u_foot[0];
     out_y[node] = u_foot[1];
   }

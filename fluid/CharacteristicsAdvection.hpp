@@ -28,8 +28,9 @@ class CharacteristicsAdvection final : public AdvectionScheme {
   std::string name() const final;
 
  protected:
-  void do_transport(const Eigen::VectorXd& ux, const Eigen::VectorXd& uy, double dt,
-                    Eigen::VectorXd& out_x, Eigen::VectorXd& out_y) const final;
+  void do_transport(const Eigen::VectorXd& wx, const Eigen::VectorXd& wy, double dt,
+                    const Eigen::VectorXd& fx, const Eigen::VectorXd& fy, Eigen::VectorXd& out_x,
+                    Eigen::VectorXd& out_y) const final;
 
  private:
   /// (u, v) at (x, y) (projected onto the rectangle).

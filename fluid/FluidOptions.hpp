@@ -49,6 +49,11 @@ struct FluidOptions {
   /// relaxation_time and viscosity_ratio).
   core::ModelChoice rheology{"newtonian", {}};
   std::string advection = "characteristics";  ///< advection sub-step method (Eq. 29)
+  /// Time discretisation of the fluid (FluidSolver.hpp): "splitting", the seed's first-order
+  /// Marchuk-Yanenko sub-steps (Eqs. 28-29, shares alpha and beta), or "bdf2", second-order
+  /// backward differences along second-order characteristics in one generalised Stokes solve
+  /// per step (Boukir et al. 1997; needs alpha = 1, beta = 0).
+  std::string time_scheme = "splitting";
   double alpha = 0.5;        ///< viscosity share of the Stokes sub-step, Eq. 28 (seed: 1/2)
   double beta = 0.5;         ///< viscosity share of the advection sub-step, Eq. 29 (seed: 1/2)
   double solver_tol = 1e-8;  ///< relative tolerance of iterative fluid solves

@@ -27,6 +27,11 @@ const FluidOptions& validated(const FluidOptions& o, double dt) {
   require(o.alpha > 0.0 && o.alpha <= 1.0, "alpha must be in (0, 1]");
   require(o.beta >= 0.0 && o.beta <= 1.0, "beta must be in [0, 1]");
   require(o.alpha + o.beta <= 1.0 + 1e-12, "alpha + beta must be <= 1 (gamma = 1 - alpha - beta)");
+  require(o.time_scheme == "splitting" || o.time_scheme == "bdf2",
+          "time_scheme must be \"splitting\" or \"bdf2\" (got \"" + o.time_scheme + "\")");
+  require(
+      o.time_scheme != "bdf2" || (o.alpha == 1.0 && o.beta == 0.0),
+      "time_scheme \"bdf2\" solves the whole viscosity in one step: alpha must be 1 and beta 0");
   require(o.solver_tol > 0.0 && o.solver_tol < 1.0, "solver_tol must be in (0, 1)");
   require(o.max_iterations >= 1, "max_iterations must be >= 1");
   require(o.max_speed > 0.0, "max_speed must be > 0 cm/s");
@@ -78,7 +83,9 @@ FluidSolver::FluidSolver(const FluidOptions& options, double dt)
       if (mesh_.on_boundary(n) && !dirichlet_[n]) outflow_all_.push_back(n);
   }
   const double eta = rheology_->implicit_viscosity();
+  bdf2_ = options_.time_scheme == "bdf2";
   const double c_mass = options_.density / dt_;
+  // bdf2 starts with rho/dt too (its backward Euler first step; stokes_step switches).
   stokes_ = std::make_unique<StokesSolver>(*ops_, dirichlet_, c_mass, options_.alpha * eta,
                                            options_.solver_tol, options_.max_iterations,
                                            options_.velocity_solver, pressure_outflow);
@@ -168,9 +175,20 @@ void FluidSolver::stokes_step(double t_next) {
   const auto t0 = std::chrono::steady_clock::now();
   update_wall_data(t_next);
   const double rho = options_.density;
-  // Eq. 28 right-hand side: (rho/dt) M u^n + rho M g (+ rho M f) (+ explicit extra stress).
-  Eigen::VectorXd fx = (rho / dt_) * (ops_->mass() * ux_);
-  Eigen::VectorXd fy = (rho / dt_) * (ops_->mass() * uy_);
+  // Eq. 28 right-hand side: (rho/dt) M u^n + rho M g (+ rho M f) (+ explicit extra stress);
+  // bdf2: (rho/dt) M u~ with u~ = (4 u^n o X1 - u^{n-1} o X2) / 2 (FluidSolver.hpp).
+  Eigen::VectorXd hx;
+  Eigen::VectorXd hy;
+  if (bdf2_) {
+    const auto ta = std::chrono::steady_clock::now();
+    // The first step is backward Euler (rho/dt), the others BDF2 (3 rho / (2 dt)).
+    inertia_ = prev_x_.size() == 0 ? 1.0 : 1.5;
+    stokes_->set_mass_coefficient(inertia_ * rho / dt_);
+    bdf2_history(hx, hy);
+    transport_seconds_ = seconds_since(ta);
+  }
+  Eigen::VectorXd fx = (rho / dt_) * (ops_->mass() * (bdf2_ ? hx : ux_));
+  Eigen::VectorXd fy = (rho / dt_) * (ops_->mass() * (bdf2_ ? hy : uy_));
   // int (g + f) phi_i = (g + f) m_i (exact for constants)
   fx += (rho * (options_.gravity[0] + options_.body_force[0])) * ops_->lumped_mass();
   fy += (rho * (options_.gravity[1] + options_.body_force[1])) * ops_->lumped_mass();
@@ -196,13 +214,30 @@ void FluidSolver::stokes_step(double t_next) {
   const auto r = stokes_->solve(fx, fy, wall_x_, wall_y_, ux_, uy_, p_);
   stats_.stokes_iterations = r.iterations;
   stats_.stokes_residual = r.residual;
-  check_fields("stokes_step (Eq. 28)", t_next);
-  stats_.stokes_seconds = seconds_since(t0);
+  check_fields(bdf2_ ? "stokes_step (bdf2)" : "stokes_step (Eq. 28)", t_next);
+  stats_.stokes_seconds = seconds_since(t0) - transport_seconds_;
 }
 
-void FluidSolver::advection_step(double t_next) {
-  const auto t0 = std::chrono::steady_clock::now();
-  update_wall_data(t_next);
+void FluidSolver::bdf2_history(Eigen::VectorXd& hx, Eigen::VectorXd& hy) {
+  if (prev_x_.size() == 0) {  // first step: backward Euler along the characteristics of u^0
+    advection_->transport(ux_, uy_, dt_, hx, hy);
+  } else {
+    // Boukir et al. (1997): u^n at the feet X1 (over dt, in the extrapolated u^{n+1/2}) and
+    // u^{n-1} at the feet X2 (over 2 dt, in u^n); the history (4 a - b) / 2.
+    const Eigen::VectorXd wx = 1.5 * ux_ - 0.5 * prev_x_;
+    const Eigen::VectorXd wy = 1.5 * uy_ - 0.5 * prev_y_;
+    advection_->transport_by(wx, wy, dt_, ux_, uy_, hx, hy);
+    Eigen::VectorXd bx;
+    Eigen::VectorXd by;
+    advection_->transport_by(ux_, uy_, 2.0 * dt_, prev_x_, prev_y_, bx, by);
+    hx = 2.0 * hx - 0.5 * bx;
+    hy = 2.0 * hy - 0.5 * by;
+  }
+  prev_x_ = ux_;
+  prev_y_ = uy_;
+}
+
+void FluidSolver::advect_velocity() {
   // u~ = u^{n+1/3} at the feet of the characteristics.
   Eigen::VectorXd tx;
   Eigen::VectorXd ty;
@@ -226,6 +261,12 @@ void FluidSolver::advection_step(double t_next) {
     uy_ = ty;
     impose_walls();
   }
+}
+
+void FluidSolver::advection_step(double t_next) {
+  const auto t0 = std::chrono::steady_clock::now();
+  update_wall_data(t_next);
+  if (!bdf2_) advect_velocity();  // bdf2: u^{n+1} is complete after stokes_step
   rheology_->advance(context(t_next));
   check_fields("advection_step (Eq. 29)", t_next);
   if (!outflow_all_.empty()) {  // backflow: inward normal speed at the outflow nodes
@@ -247,7 +288,7 @@ void FluidSolver::advection_step(double t_next) {
       stats_.max_outflow_backflow_time = t_next;
     }
   }
-  stats_.advection_seconds = seconds_since(t0);
+  stats_.advection_seconds = seconds_since(t0) + transport_seconds_;
 }
 
 void FluidSolver::set_nodal_load(Eigen::VectorXd fx, Eigen::VectorXd fy) {
@@ -294,12 +335,14 @@ FluidSample FluidSolver::sample(double x, double y) const {
 }
 
 FluidState FluidSolver::state() const {
-  return FluidState{ux_, uy_, p_, rheology_->state()};
+  return FluidState{ux_, uy_, p_, rheology_->state(), prev_x_, prev_y_};
 }
 
 void FluidSolver::set_state(const FluidState& s) {
   if (s.ux.size() != mesh_.n_nodes() || s.uy.size() != mesh_.n_nodes() ||
-      s.p.size() != pressure_mesh_.n_nodes() || s.rheology.size() != rheology_->n_state_values()) {
+      s.p.size() != pressure_mesh_.n_nodes() || s.rheology.size() != rheology_->n_state_values() ||
+      s.prev_ux.size() != s.prev_uy.size() ||
+      (s.prev_ux.size() != 0 && (!bdf2_ || s.prev_ux.size() != mesh_.n_nodes()))) {
     throw std::invalid_argument(
         "FluidSolver::set_state: state sizes do not match this mesh "
         "and rheology (restart with the same fluid options)");
@@ -308,11 +351,14 @@ void FluidSolver::set_state(const FluidState& s) {
   uy_ = s.uy;
   p_ = s.p;
   rheology_->set_state(s.rheology);
+  prev_x_ = s.prev_ux;
+  prev_y_ = s.prev_uy;
 }
 
 std::size_t FluidSolver::memory_bytes() const {
   std::size_t b = ops_->memory_bytes() + stokes_->memory_bytes();
   if (beta_block_) b += beta_block_->memory_bytes();
+  b += sizeof(double) * static_cast<std::size_t>(prev_x_.size() + prev_y_.size());
   b += sizeof(double) * static_cast<std::size_t>(4 * mesh_.n_nodes() + pressure_mesh_.n_nodes());
   b += rheology_->memory_bytes();
   return b;

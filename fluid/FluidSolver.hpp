@@ -24,6 +24,22 @@
 /// The viscous term 2 eta D[u]:D[v] is taken as eta grad u : grad v (see FluidOperators.hpp).
 /// The scheme is first order in dt; its steady states carry an O(dt) splitting error (the beta
 /// viscous part does not see the pressure), measured in tests/fluid.
+///
+/// options.time_scheme = "bdf2" replaces the two sub-steps by one second-order step (BDF2 along
+/// characteristics: Boukir, Maday, Metivet & Razafindrakoto 1997; Xiu & Karniadakis 2001):
+///   stokes_step   (rho/(2 dt)) M (3 u^{n+1} - 4 u^n o X1 + u^{n-1} o X2) + eta K u^{n+1}
+///                   - B^T p^{n+1} = rho M g + F,  B u^{n+1} = 0,
+///                 X1 the foot at t_n of the trajectory through the node at t_{n+1} in the
+///                 extrapolated field u^{n+1/2} = (3 u^n - u^{n-1}) / 2, X2 the foot at t_{n-1}
+///                 in u^n (both RK2 midpoint, so O(dt^3) per step), the whole viscosity
+///                 (alpha = 1, beta = 0) and the same Uzawa solver with rho/dt -> 3 rho/(2 dt).
+///                 The first step is backward Euler along the characteristics of u^0 (the
+///                 solver is built for rho/dt; the second step rebuilds its velocity block for
+///                 3 rho/(2 dt), StokesSolver::set_mass_coefficient).
+///  advection_step only the rheology's transport and the outflow check (the velocity is done).
+/// Second order in dt for a Newtonian fluid without bodies (tests/fluid); explicit extra
+/// stresses and the coupler's rigidity step (Eq. 30) stay first order. It keeps u^{n-1} (two
+/// vectors, in the state for restarts).
 /// References: Sharma & Patankar (2000) Eqs. 28-29; Glowinski (2003) Handbook Numer. Anal. IX;
 /// Cahouet & Chabard (1988) Int. J. Numer. Meth. Fluids 8; Pironneau (1982) Numer. Math. 38.
 ///
@@ -132,10 +148,19 @@ class FluidSolver {
   /// dirichlet_mask()[node] != 0 for prescribed velocity nodes.
   const std::vector<char>& dirichlet_mask() const { return dirichlet_; }
   const FluidStepStatistics& statistics() const { return stats_; }
+  /// The coefficient of (rho / dt) M u^{n+1} in the last stokes_step: 1 for the splitting and
+  /// bdf2's first (backward Euler) step, 3/2 for a BDF2 step. The coupler weights the fluid's
+  /// correction in Eq. 30 with it.
+  double inertia_factor() const { return inertia_; }
   /// Bytes held by the solver's matrices, factors and fields.
   std::size_t memory_bytes() const;
 
  private:
+  /// bdf2: the transported history (hx, hy) of the right-hand side (times rho/dt M), and
+  /// u^{n-1} <- u^n.
+  void bdf2_history(Eigen::VectorXd& hx, Eigen::VectorXd& hy);
+  /// Eq. 29's velocity part: transport, then the beta share of the viscosity.
+  void advect_velocity();
   void impose_walls();
   void update_wall_data(double t);
   void check_wall_flux() const;
@@ -154,6 +179,11 @@ class FluidSolver {
   Eigen::VectorXd wall_y_;
   std::unique_ptr<StokesSolver> stokes_;
   std::unique_ptr<VelocityBlockSolver> beta_block_;  // only if beta != alpha and beta > 0
+  bool bdf2_ = false;                                // options.time_scheme == "bdf2"
+  double inertia_ = 1.0;                             // inertia_factor()
+  Eigen::VectorXd prev_x_;                           // bdf2: u^{n-1} (empty before the first step)
+  Eigen::VectorXd prev_y_;
+  double transport_seconds_ = 0.0;  // bdf2: the transport inside stokes_step (statistics)
   std::unique_ptr<AdvectionScheme> advection_;
   BodyForce body_force_;
   WallData wall_data_;

@@ -14,6 +14,10 @@ struct FluidState {
   Eigen::VectorXd uy;            ///< nodal velocity y, cm/s
   Eigen::VectorXd p;             ///< nodal pressure, dyn/cm^2 (pressure mesh; warm start)
   std::vector<double> rheology;  ///< the rheology model's own fields (empty for newtonian)
+  /// u^{n-1} of the second-order time scheme ("bdf2"; empty for "splitting" and before its
+  /// first step), velocity mesh.
+  Eigen::VectorXd prev_ux;
+  Eigen::VectorXd prev_uy;
 };
 
 }  // namespace dlm::fluid

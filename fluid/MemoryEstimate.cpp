@@ -19,6 +19,8 @@ std::size_t estimate_memory_bytes(const FluidOptions& options) {
   // about 5.1 log2(n_I) - 43.5 (nested-dissection-like growth), floored at 10.
   const double per_row = std::max(10.0, 5.1 * std::log2(n_interior) - 43.5);
   const int n_factors = (options.beta > 0.0 && options.beta != options.alpha) ? 2 : 1;
+  // bdf2 (FluidSolver.hpp): u^{n-1}, 2 doubles per node.
+  const double history_bytes = options.time_scheme == "bdf2" ? 16.0 * n_v : 0.0;
   // velocity_solver "auto"/"multigrid" (VelocityBlockSolver): no factor when the mesh coarsens
   // at least once (even cell counts, more than 1024 interior nodes) and, for "auto", the block
   // is large enough; the multigrid keeps 2 components x (3 padded vectors per level, 4/3 for
@@ -38,7 +40,7 @@ std::size_t estimate_memory_bytes(const FluidOptions& options) {
   // The rheology's fields (RheologyInfo::bytes_per_node: none for newtonian).
   const double rheology_bytes =
       n_v * static_cast<double>(rheology_registry().at(options.rheology.name).info.bytes_per_node);
-  const double bytes = 1.2 * (4.0e6 + 900.0 * n_v + factor_bytes + rheology_bytes);
+  const double bytes = 1.2 * (4.0e6 + 900.0 * n_v + factor_bytes + rheology_bytes + history_bytes);
   (void)pressure;
   return static_cast<std::size_t>(bytes);
 }

@@ -28,6 +28,8 @@ StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& d
                            const core::ModelChoice& velocity_solver,
                            const std::vector<char>& pressure_outflow)
     : ops_(ops),
+      dirichlet_(dirichlet),
+      velocity_solver_(velocity_solver),
       block_(make_velocity_block_solver(velocity_solver, ops, dirichlet, c_mass, c_visc, tol)),
       c_mass_(c_mass),
       c_visc_(c_visc),
@@ -76,6 +78,16 @@ StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& d
   b0y_ = restrict_columns(ops.divergence_y());
   b0xt_ = b0x_.transpose();
   b0yt_ = b0y_.transpose();
+}
+
+void StokesSolver::set_mass_coefficient(double c_mass) {
+  if (!(c_mass >= 0.0))
+    throw std::invalid_argument("StokesSolver: need c_mass >= 0 (got " + std::to_string(c_mass) +
+                                ")");
+  if (c_mass == c_mass_) return;
+  block_.reset();
+  block_ = make_velocity_block_solver(velocity_solver_, ops_, dirichlet_, c_mass, c_visc_, tol_);
+  c_mass_ = c_mass;
 }
 
 void StokesSolver::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {

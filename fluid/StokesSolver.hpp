@@ -43,7 +43,8 @@ class StokesSolver {
   };
 
   /// Throws std::invalid_argument for c_mass < 0, c_visc <= 0, tol outside (0,1) or
-  /// max_iterations < 1; FluidFailure if a factorisation fails.
+  /// max_iterations < 1; FluidFailure if a factorisation fails. ops and dirichlet must outlive
+  /// the solver.
   /// velocity_solver: the block solver by name with its parameters (VelocityBlockSolver.hpp;
   /// the multigrid inner solves stop at inner_tolerance(velocity_solver, tol)).
   /// pressure_outflow: per pressure node, 1 on a side with the do-nothing (outflow) condition;
@@ -62,6 +63,12 @@ class StokesSolver {
                const Eigen::VectorXd& udy, Eigen::VectorXd& ux, Eigen::VectorXd& uy,
                Eigen::VectorXd& p) const;
 
+  /// Rebuilds the velocity block for another c_mass (the bdf2 scheme after its backward Euler
+  /// first step, FluidSolver.hpp); nothing if c_mass is unchanged. The divergence and the pressure
+  /// solver are independent of it. The old block is freed first, so that the peak memory stays that
+  /// of one block. Throws like the constructor.
+  void set_mass_coefficient(double c_mass);
+
   const VelocityBlockSolver& velocity_block() const { return *block_; }
   std::size_t memory_bytes() const;
 
@@ -74,6 +81,8 @@ class StokesSolver {
   void gradient(const Eigen::VectorXd& p, Eigen::VectorXd& wx, Eigen::VectorXd& wy) const;
 
   const FluidOperators& ops_;
+  const std::vector<char>& dirichlet_;  // outlives the solver (FluidSolver's)
+  core::ModelChoice velocity_solver_;   // the block solver, for set_mass_coefficient
   std::unique_ptr<VelocityBlockSolver> block_;
   double c_mass_;
   double c_visc_;

@@ -37,7 +37,8 @@ std::vector<GhiaRow> read_ghia() {
 }
 
 /// Max |u_h(0.5, y_k) - u_Ghia(y_k)| over the table rows after running to steady state.
-double cavity_error(double re, int n, double dt, double t_max, int* steps_out) {
+double cavity_error(double re, int n, double dt, double t_max, int* steps_out,
+                    const std::string& scheme = "splitting") {
   FluidOptions o;
   o.lx = o.ly = 1.0;
   o.h = 1.0 / n;
@@ -46,6 +47,11 @@ double cavity_error(double re, int n, double dt, double t_max, int* steps_out) {
   o.gravity = {0.0, 0.0};
   o.n_threads = 1;  // small mesh: threads cost more than they give on a shared machine
   o.walls[static_cast<int>(Side::top)] = {1.0, 0.0, "uniform"};
+  o.time_scheme = scheme;
+  if (scheme == "bdf2") {  // the whole viscosity in its one solve
+    o.alpha = 1.0;
+    o.beta = 0.0;
+  }
   FluidSolver s(o, dt);
   const int n_max = static_cast<int>(std::lround(t_max / dt));
   int steps = -1;
@@ -88,6 +94,21 @@ TEST(LidDrivenCavity, Re1000MatchesGhia) {
   // finer mesh, and the first-order splitting leaves an O(dt) error in the steady state.
   EXPECT_GT(steps, 0);
   EXPECT_LT(err, 0.09);
+}
+
+TEST(LidDrivenCavity, Re1000WithBdf2HalvesTheError) {
+  int steps = 0;
+  const double err = cavity_error(1000.0, 96, 0.03, 60.0, &steps, "bdf2");
+  std::printf(
+      "cavity Re=1000 h=1/96 dt=0.03 bdf2: steady after %d steps, max |u - u_Ghia| = %.4f\n", steps,
+      err);
+  // fluid.time_scheme "bdf2" (second order in time): measured 0.0407 when steady (t = 49 s;
+  // 0.0403 at t = 60 s in the study, the same at dt = 0.015, 0.0412 at 0.06: what is left is
+  // the error in h, docs/studies.md), against 0.082 for the splitting at this dt above. The
+  // bound 0.045 was set after that measurement: it keeps the time error below a tenth of the
+  // splitting's.
+  EXPECT_GT(steps, 0);
+  EXPECT_LT(err, 0.045);
 }
 
 }  // namespace

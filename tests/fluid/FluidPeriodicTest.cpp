@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "fluid/FluidOperators.hpp"
@@ -255,16 +256,18 @@ TEST(TaylorGreen, NavierStokesVortexDecaysAtTheExactRate) {
 /// (Landau & Lifshitz, Fluid Mechanics, Sec. 24); the start-up from rest has decayed to
 /// exp(-nu pi^2 t) = 4e-4 after 4 periods. Returns the largest nodal error over the last
 /// period, relative to U.
-double oscillating_wall_error(int steps_per_period) {
+double oscillating_wall_error(int steps_per_period, const std::string& scheme = "splitting",
+                              int cells = 32, bool start_periodic = false) {
   const double nu = 0.1, period = 2.0, omega = 2.0 * pi / period;
   FluidOptions o;
   o.lx = 0.5;
   o.ly = 1.0;
-  o.h = 1.0 / 32;
+  o.h = 1.0 / cells;
   o.density = 1.0;
   o.viscosity = nu;
   o.gravity = {0.0, 0.0};
   o.periodic = {true, false};
+  o.time_scheme = scheme;
   o.walls[static_cast<int>(Side::bottom)] = {1.0, 0.0, "uniform", "velocity", "sine", period};
   o.alpha = 1.0;
   o.beta = 0.0;
@@ -273,12 +276,19 @@ double oscillating_wall_error(int steps_per_period) {
   const double dt = period / steps_per_period;
   FluidSolver s(o, dt);
   const std::complex<double> k = std::complex<double>(1.0, 1.0) * std::sqrt(omega / (2.0 * nu));
+  // start_periodic: from the periodic state at t = 0 (no start-up transient), error over the
+  // second period; else from rest, error over the fourth.
+  if (start_periodic)
+    s.set_initial_velocity([&](double, double y) -> std::array<double, 2> {
+      return {std::imag(std::sinh(k * (1.0 - y)) / std::sinh(k)), 0.0};
+    });
+  const int periods = start_periodic ? 2 : 4;
   double e = 0.0;
-  for (int n = 1; n <= 4 * steps_per_period; ++n) {
+  for (int n = 1; n <= periods * steps_per_period; ++n) {
     const double t = n * dt;
     s.stokes_step(t);
     s.advection_step(t);
-    if (n <= 3 * steps_per_period) continue;
+    if (n <= (periods - 1) * steps_per_period) continue;
     for (int id = 0; id < s.mesh().n_nodes(); ++id) {
       const double y = s.mesh().node_coordinates(id)[1];
       const double exact = std::imag(std::exp(std::complex<double>(0.0, omega * t)) *
@@ -300,6 +310,77 @@ TEST(OscillatingWall, SineModulatedWallGivesStokesSecondProblem) {
   EXPECT_LT(e2, 0.03);
   EXPECT_GT(test::order(e1, e2), 0.8);
   EXPECT_LT(test::order(e1, e2), 1.3);
+}
+
+TEST(OscillatingWall, Bdf2IsSecondOrderInTime) {
+  // The same problem with fluid.time_scheme = "bdf2" (BDF2, Boukir et al. 1997; the transport
+  // is exact here: u depends on y only and v = 0), started from the periodic state (from rest
+  // the start-up transient, 4e-4 after four periods, would be the floor): the error falls as
+  // dt^2.
+  std::vector<double> e;
+  for (int steps : {20, 40, 80}) e.push_back(oscillating_wall_error(steps, "bdf2", 64, true));
+  const double o1 = test::order(e[0], e[1]), o2 = test::order(e[1], e[2]);
+  std::printf(
+      "oscillating wall, bdf2, h = 1/64: max nodal error / U %.3e (T/dt = 20), %.3e (40), "
+      "%.3e (80); orders %.2f %.2f\n",
+      e[0], e[1], e[2], o1, o2);
+  const double e_split = oscillating_wall_error(80, "splitting", 64, true);
+  std::printf("oscillating wall, splitting, h = 1/64, T/dt = 80: %.3e\n", e_split);
+  EXPECT_GT(o1, 1.8);
+  EXPECT_GT(o2, 1.7);
+  EXPECT_LT(o1, 2.3);
+  EXPECT_LT(e[2], 0.1 * e_split);
+}
+
+TEST(TaylorGreen, Bdf2CharacteristicsAreSecondOrderInTime) {
+  // The Re 100 vortex of the previous test on a fixed mesh (h = 1/64), to t = 0.5 with dt
+  // halved from 0.04 to 0.005: the time error alone is the difference of successive runs on the
+  // same mesh, ||u_dt - u_dt/2|| (the spatial error, 4e-3 of the exact solution here,
+  // cancels). bdf2 (Boukir et al. 1997) against the seed's splitting (alpha = beta = 1/2).
+  const double nu = 0.01, k2 = 4.0 * pi * pi, T = 0.5;
+  const int n = 64;
+  const std::vector<double> dts{0.04, 0.02, 0.01, 0.005};
+  std::vector<double> orders[2], to_exact[2];
+  for (int scheme = 0; scheme < 2; ++scheme) {
+    std::vector<Eigen::VectorXd> ux, uy;
+    for (double dt : dts) {
+      FluidOptions o = torus(n, nu);
+      o.time_scheme = scheme == 0 ? "splitting" : "bdf2";
+      o.alpha = scheme == 0 ? 0.5 : 1.0;
+      o.beta = 1.0 - o.alpha;
+      FluidSolver s(o, dt);
+      s.set_initial_velocity(TaylorGreen{1.0});
+      const int steps = static_cast<int>(std::lround(T / dt));
+      for (int m = 1; m <= steps; ++m) {
+        s.stokes_step(m * dt);
+        s.advection_step(m * dt);
+      }
+      const double decay = std::exp(-nu * k2 * 2.0 * T);
+      const TaylorGreen exact{decay};
+      const double eu = test::l2_error(s.mesh(), s.velocity_x(),
+                                       [&](double x, double y) { return exact(x, y)[0]; });
+      const double ev = test::l2_error(s.mesh(), s.velocity_y(),
+                                       [&](double x, double y) { return exact(x, y)[1]; });
+      to_exact[scheme].push_back(std::hypot(eu, ev) / std::sqrt(0.5) / decay);
+      ux.push_back(s.velocity_x());
+      uy.push_back(s.velocity_y());
+    }
+    std::vector<double> d;
+    for (std::size_t i = 0; i + 1 < dts.size(); ++i)
+      d.push_back(std::hypot((ux[i] - ux[i + 1]).norm(), (uy[i] - uy[i + 1]).norm()));
+    for (std::size_t i = 0; i + 1 < d.size(); ++i)
+      orders[scheme].push_back(test::order(d[i], d[i + 1]));
+    std::printf(
+        "Taylor-Green Re 100, %s, h = 1/%d: relative L2 error to the exact vortex %.3e %.3e "
+        "%.3e %.3e (dt = 0.04 ... 0.005); observed orders in dt %.2f %.2f\n",
+        scheme == 0 ? "splitting" : "bdf2", n, to_exact[scheme][0], to_exact[scheme][1],
+        to_exact[scheme][2], to_exact[scheme][3], orders[scheme][0], orders[scheme][1]);
+  }
+  EXPECT_GT(orders[0][1], 0.8);  // splitting: first order
+  EXPECT_LT(orders[0][1], 1.3);
+  EXPECT_GT(orders[1][0], 1.7);  // bdf2: second order
+  EXPECT_GT(orders[1][1], 1.7);
+  EXPECT_LT(to_exact[1][1], 0.2 * to_exact[0][1]);  // dt = 0.02
 }
 
 TEST(PeriodicBox, StokesSubStepConservesMomentum) {

@@ -277,10 +277,22 @@ TEST(FluidSolver, NumericalFailuresThrowFluidFailure) {
   }
 }
 
+void restart_continues_bit_for_bit(const std::string& scheme);
+
 TEST(FluidSolver, RestartContinuesBitForBit) {
+  for (const char* scheme : {"splitting", "bdf2"}) restart_continues_bit_for_bit(scheme);
+}
+
+void restart_continues_bit_for_bit(const std::string& scheme) {
+  SCOPED_TRACE(scheme);
   FluidOptions o = small_box();
   o.walls[static_cast<int>(Side::top)].u = 1.0;
   o.gravity = {0.0, -981.0};
+  o.time_scheme = scheme;
+  if (scheme == "bdf2") {  // the state carries u^{n-1}
+    o.alpha = 1.0;
+    o.beta = 0.0;
+  }
   const double dt = 0.05;
   FluidSolver a(o, dt);
   FluidState at5;
@@ -302,6 +314,8 @@ TEST(FluidSolver, RestartContinuesBitForBit) {
   FluidState wrong = at5;
   wrong.p.resize(3);
   EXPECT_THROW(b.set_state(wrong), std::invalid_argument);
+  EXPECT_EQ(at5.prev_ux.size() != 0, scheme == "bdf2");  // u^{n-1} only where it is used
+  EXPECT_GE(estimate_memory_bytes(o), a.memory_bytes());
 }
 
 TEST(FluidSolver, HydrostaticRestStaysAtRest) {
