@@ -52,6 +52,11 @@ struct RigidFluidInput {
   double density = 1.0;                          ///< rho_f
   double dt = 0.01;
   Eigen::Vector2d gravity{0.0, -981.0};
+  /// Coefficient of (rho_f / dt) M u^{n+1} in the fluid's step (FluidSolver::inertia_factor:
+  /// 1 for the splitting, 3/2 for bdf2's BDF2 steps): the fluid's correction in Eq. 30 is
+  /// weighted alike, D = inertia rho_f m_i / dt, so that the body's excess inertia and weight
+  /// keep their size (with 1 under a BDF2 fluid step they would count 3/2 times).
+  double inertia = 1.0;
 };
 
 /// The problem of the bodies `members` (indices into `bodies`), with its projection.

@@ -476,7 +476,8 @@ void Scene::rigidity_step() {
                            &uy_old_,
                            options_.fluid->density,
                            options_.time.dt,
-                           Eigen::Vector2d(options_.fluid->gravity[0], options_.fluid->gravity[1])};
+                           Eigen::Vector2d(options_.fluid->gravity[0], options_.fluid->gravity[1]),
+                           fluid_->inertia_factor()};
   last_rigidity_residual_ = 0.0;
   last_rigidity_iterations_ = 0;
   std::vector<int> free_ids, prescribed_ids;

@@ -92,6 +92,11 @@ std::vector<std::string> plan_scene(const SceneOptions& o) {
     m.push_back("fluid: " + f.rheology.name + ", advection " + f.advection + ", " +
                 std::to_string(nx) + " x " + std::to_string(ny) + " cells of h = " + fmt(f.h) +
                 ", pressure mesh 2h");
+    m.push_back(f.time_scheme == "bdf2"
+                    ? std::string("time scheme bdf2 (second order; one Stokes solve per step, "
+                                  "u^{n-1} kept: 2 more values per node)")
+                    : "time scheme splitting (the seed's first-order sub-steps, alpha = " +
+                          fmt(f.alpha) + ", beta = " + fmt(f.beta) + ")");
     if (f.periodic[0] || f.periodic[1])
       m.push_back(std::string("periodic: ") +
                   (f.periodic[0] && f.periodic[1] ? "x and y"
