@@ -63,6 +63,10 @@ void write_checkpoint(const std::string& path, const coupler::SceneState& s,
     put(g.id(), "fluid_uy", s.fluid.uy);
     put(g.id(), "fluid_p", s.fluid.p);
     write_doubles(g.id(), "fluid_rheology", s.fluid.rheology.data(), {s.fluid.rheology.size()});
+    if (s.fluid.prev_ux.size() > 0) {  // u^{n-1} of fluid.time_scheme "bdf2"
+      put(g.id(), "fluid_prev_ux", s.fluid.prev_ux);
+      put(g.id(), "fluid_prev_uy", s.fluid.prev_uy);
+    }
     put(g.id(), "x", s.x);
     put(g.id(), "u", s.u);
     put(g.id(), "u_prev", s.u_prev);
@@ -103,6 +107,10 @@ Checkpoint read_checkpoint(const std::string& path) {
     s.fluid.uy = get_vector(g.id(), "fluid_uy");
     s.fluid.p = get_vector(g.id(), "fluid_p");
     s.fluid.rheology = read_doubles(g.id(), "fluid_rheology");
+    if (exists(g.id(), "fluid_prev_ux")) {
+      s.fluid.prev_ux = get_vector(g.id(), "fluid_prev_ux");
+      s.fluid.prev_uy = get_vector(g.id(), "fluid_prev_uy");
+    }
     s.x = get_matrix(g.id(), "x");
     s.u = get_matrix(g.id(), "u");
     s.u_prev = get_matrix(g.id(), "u_prev");

@@ -58,10 +58,20 @@ void read_fluid(JsonReader r, fluid::FluidOptions& f, bool& balance_weight,
           "constitutive model of the fluid");
   r.choice("advection", f.advection, advection_choices(),
            "method of the advection sub-step (Eq. 29)");
+  r.choice("time_scheme", f.time_scheme,
+           {{"splitting",
+             "the seed's first-order Marchuk-Yanenko sub-steps, Eqs. 28-29 (viscosity shares "
+             "alpha, beta)"},
+            {"bdf2",
+             "second order: BDF2 along second-order characteristics, advection and the whole "
+             "viscosity in one Stokes solve per step (Boukir et al. 1997; alpha = 1, beta = 0; "
+             "first order with bodies or an explicit polymer stress)"}},
+           "time discretisation of the fluid");
   shares_default(f);
   r.number("alpha", f.alpha, Range::closed(0.0, 1.0), "",
            "share of the viscosity in the Stokes sub-step (Eq. 28); alpha + beta = 1. Default 1 "
-           "with a viscosity that varies with the flow (carreau-yasuda, power-law, bingham) or "
+           "with time_scheme bdf2 (its only value), with a viscosity that varies with the flow "
+           "(carreau-yasuda, power-law, bingham) or "
            "in a scene with a body whose traction share is >= 1/2 (rigidity.coupling; the "
            "traction's drag is consistent only then), else the seed's 1/2");
   r.number("beta", f.beta, Range::closed(0.0, 1.0), "",
@@ -490,11 +500,13 @@ void read_scene(JsonReader r, SceneConfig& c) {
     read_fluid(
         r.object("fluid", "the suspending fluid (absent: particles alone)"), *s.fluid,
         s.balance_weight, [&](fluid::FluidOptions& f) {
-          // All of the viscosity in Eq. 28 where the traction coupling carries a body
+          // All of the viscosity in Eq. 28 with the bdf2 scheme (one solve per step), where
+          // the traction coupling carries a body
           // (share >= 1/2, coupler/Scene.hpp) or the viscosity varies with the flow (its
           // explicit remainder is in Eq. 28: GeneralizedNewtonianRheology.hpp); the
           // seed's 1/2, 1/2 otherwise.
-          bool all_in_eq28 = fluid::rheology_registry().at(f.rheology.name).info.variable_viscosity;
+          bool all_in_eq28 = f.time_scheme == "bdf2" ||
+                             fluid::rheology_registry().at(f.rheology.name).info.variable_viscosity;
           if (s.particles) {
             coupler::SceneOptions probe;
             probe.fluid = f;

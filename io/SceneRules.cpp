@@ -104,6 +104,11 @@ void check_fluid_mesh(const SceneConfig& c) {
                                     "cells, StructuredMesh.hpp); ") +
                             (axis == 0 ? "lx" : "ly") + " / h = " + fmt(n));
   }
+  if (f.time_scheme == "bdf2" && f.alpha != 1.0)
+    throw ConfigError(c.file, "/fluid/alpha",
+                      "time_scheme \"bdf2\" has no viscous sub-steps to share the viscosity: "
+                      "alpha must be 1 and beta 0 (got alpha = " +
+                          fmt(f.alpha) + "; remove both keys or set them)");
   if (std::abs(f.alpha + f.beta - 1.0) > 1e-12)
     throw ConfigError(c.file, "/fluid/beta",
                       "alpha + beta must be 1 (gamma = 1 - alpha - beta = 0 is the rigidity step "

@@ -648,6 +648,17 @@ TEST(Restart, NonsmoothContactContinuesBitForBit) {
     fs::remove_all(d);
 }
 
+TEST(Restart, Bdf2TimeSchemeContinuesBitForBit) {
+  // fluid.time_scheme "bdf2" reads u^{n-1}: the checkpoint carries it (/state/fluid_prev_ux),
+  // so a restart continues the second-order step, not a new backward Euler start.
+  const std::string scene =
+      kCoarseDkt + " --set fluid.time_scheme=bdf2 --set fluid.alpha=1 --set fluid.beta=0";
+  const auto dirs = run_straight_and_restarted(scene, "restart_bdf2", "0.1", "0.2");
+  const Result h = shell("h5ls " + (dirs[1] / "checkpoint.h5").string() + "/state");
+  EXPECT_NE(h.output.find("fluid_prev_ux"), std::string::npos) << h.output;
+  for (const auto& d : dirs) fs::remove_all(d);
+}
+
 TEST(Restart, CheckpointEveryWritesLessOftenAndTheEndState) {
   // 30 steps, outputs every 5: checkpoints at every output by default (7), with
   // output.checkpoint_every = 20 at steps 0 and 20 and the end (3); the end state restarts.

@@ -74,6 +74,8 @@ class Checkpoint : public dlm::test::TempDirTest {
     s.fluid.uy = vector(n_nodes);
     s.fluid.p = vector(n_nodes / 4);
     for (std::size_t i = 0; i < n_rheology; ++i) s.fluid.rheology.push_back(value());
+    s.fluid.prev_ux = vector(n_nodes);  // u^{n-1} of fluid.time_scheme "bdf2"
+    s.fluid.prev_uy = vector(n_nodes);
     s.x = matrix(n_bodies);
     s.u = matrix(n_bodies);
     s.u_prev = matrix(n_bodies);
@@ -94,6 +96,8 @@ class Checkpoint : public dlm::test::TempDirTest {
     EXPECT_TRUE(same(a.fluid.ux, b.fluid.ux)) << "fluid.ux";
     EXPECT_TRUE(same(a.fluid.uy, b.fluid.uy)) << "fluid.uy";
     EXPECT_TRUE(same(a.fluid.p, b.fluid.p)) << "fluid.p";
+    EXPECT_TRUE(same(a.fluid.prev_ux, b.fluid.prev_ux)) << "fluid.prev_ux";
+    EXPECT_TRUE(same(a.fluid.prev_uy, b.fluid.prev_uy)) << "fluid.prev_uy";
     ASSERT_EQ(a.fluid.rheology.size(), b.fluid.rheology.size());
     EXPECT_TRUE(
         same_bits(a.fluid.rheology.data(), b.fluid.rheology.data(), a.fluid.rheology.size()))

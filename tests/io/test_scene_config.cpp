@@ -198,6 +198,24 @@ TEST(SceneConfig, VariableViscosityDefaultsAlphaToOneAndWarnsAboutBeta) {
                    0.5);  // the seed's shares for a Newtonian fluid without bodies
 }
 
+TEST(SceneConfig, Bdf2TimeSchemeTakesTheWholeViscosityAndRefusesOtherShares) {
+  const std::string cavity = R"({"name": "c", "domain": {"lx": 1, "ly": 1},
+    "time": {"end": 1, "dt": 0.01}, "fluid": {"h": 0.0625, "time_scheme": "bdf2",
+    "walls": {"top": {"u": 1}}}})";
+  const auto c = parse_scene(cavity, "c.json");
+  EXPECT_EQ(c.scene.fluid->time_scheme, "bdf2");
+  EXPECT_DOUBLE_EQ(c.scene.fluid->alpha, 1.0);  // its default: one solve, the whole viscosity
+  EXPECT_DOUBLE_EQ(c.scene.fluid->beta, 0.0);
+  try {
+    parse_scene(cavity, "c.json", {"fluid.alpha=0.5", "fluid.beta=0.5"});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "/fluid/alpha");
+    EXPECT_NE(e.rule().find("bdf2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_scene(cavity, "c.json", {"fluid.time_scheme=bdf3"}), ConfigError);
+}
+
 TEST(SceneConfig, OverrideWithoutEqualsIsRejected) {
   EXPECT_THROW(parse_scene(kDry, "t.json", {"time.dt"}), ConfigError);
 }
