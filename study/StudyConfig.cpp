@@ -125,7 +125,9 @@ void read_metric(JsonReader r, const std::vector<Choice>& families, StudyMetric&
   r.vec2("point", m.point, Range::any(1e4), "cm", "statistic point: the sample nearest it");
   std::string reference = "finest";
   r.choice("reference", reference,
-           {{"exact", "an exact value ('exact' or 'exact_polynomial'; cite it in description)"},
+           {{"exact",
+             "an exact value ('exact', 'exact_polynomial' or 'exact_table'; cite it in "
+             "description)"},
             {"finest", "the reference run of the run's own family (default: its last run)"},
             {"reference_run", "the study's reference_run"}},
            "where the reference value comes from");
@@ -147,6 +149,18 @@ void read_metric(JsonReader r, const std::vector<Choice>& families, StudyMetric&
     e.number("coefficient", coefficient, Range::any(1e12), "", "coefficient");
     e.finish();
     if (!r.context().document) m.polynomial.emplace_back(power, coefficient);
+  }
+  const std::size_t nt = r.array_size("exact_table");
+  for (std::size_t i = 0; i < nt; ++i) {
+    JsonReader e = r.element("exact_table", i,
+                             "reference exact, statistic profile: a published value of the "
+                             "quantity at a point of the variable (the probe interpolated "
+                             "linearly there; cite the source in description)");
+    double at = 0.0, value = 0.0;
+    e.number("at", at, Range::any(1e6), "cm", "the variable's value (x or y)");
+    e.number("value", value, Range::any(1e12), "", "the quantity there");
+    e.finish();
+    if (!r.context().document) m.table.emplace_back(at, value);
   }
   std::string error = "absolute";
   r.choice("error", error,
@@ -331,8 +345,9 @@ void check_metric(const StudyConfig& s, const StudyMetric& m, const std::string&
   }
   if (m.reference == StudyReference::exact) {
     if (m.kind == "probe" && m.statistic == "profile") {
-      if (m.polynomial.empty())
-        fail("exact_polynomial", "reference exact of a profile needs the exact polynomial");
+      if (m.polynomial.empty() == m.table.empty())
+        fail("exact_polynomial",
+             "reference exact of a profile needs the exact polynomial or the exact table (one)");
     } else if (std::isnan(m.exact)) {
       fail("exact", "reference exact needs the exact value");
     } else if (m.relative && m.exact == 0.0) {

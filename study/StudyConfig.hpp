@@ -57,8 +57,9 @@ enum class StudyReference { exact, finest, reference_run };
 ///      `gap`, linear in time) or tumbling (first time the line of centres passes horizontal,
 ///      linear in time), in s;
 ///  - probe: quantity u|v|p of probe `probe` at the last output time, statistic profile (max or
-///      rms difference along the probe to an exact polynomial in x or y, or to the reference
-///      run's probe at the same points) or point (the sample nearest `point`).
+///      rms difference along the probe to an exact polynomial in x or y, to a table of published
+///      values at points of x or y, or to the reference run's probe at the same points) or point
+///      (the sample nearest `point`).
 struct StudyMetric {
   std::string name;
   std::string description;
@@ -80,6 +81,9 @@ struct StudyMetric {
   double exact = std::numeric_limits<double>::quiet_NaN();  ///< exact value (scalar metrics)
   std::string variable = "y";                               ///< exact polynomial: x or y
   std::vector<std::pair<int, double>> polynomial;           ///< (power, coefficient) terms
+  /// Exact (or published) values of a profile at points of the variable: (at, value) rows;
+  /// the probe is interpolated linearly in the variable at each `at`.
+  std::vector<std::pair<double, double>> table;
   bool relative = false;              ///< error divided by the reference's magnitude
   std::vector<std::string> families;  ///< families it applies to (empty: all)
 

@@ -198,6 +198,25 @@ double profile_error(const StudyMetric& m, const RunOutputs& run, const RunOutpu
   if (it == run.probes.end()) return kNaN;
   const ProbeProfile& p = it->second;
   const auto& q = probe_values(p, m.quantity);
+  if (!ref && !m.table.empty()) {  // published values at points of the variable
+    const auto& s = m.variable == "x" ? p.x : p.y;
+    std::vector<double> d, target;
+    for (const auto& [at, value] : m.table) {
+      double v = kNaN;
+      for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+        const double lo = std::min(s[i], s[i + 1]), hi = std::max(s[i], s[i + 1]);
+        if (at < lo - 1e-12 || at > hi + 1e-12) continue;
+        const double w = hi > lo ? (at - s[i]) / (s[i + 1] - s[i]) : 0.0;
+        v = q[i] + w * (q[i + 1] - q[i]);  // linear in the variable
+        break;
+      }
+      if (std::isnan(v)) return kNaN;  // the probe does not reach this point
+      d.push_back(v - value);
+      target.push_back(value);
+    }
+    const double e = norm_of(d, m.norm);
+    return m.relative ? e / norm_of(target, m.norm) : e;
+  }
   std::vector<double> target(q.size());
   if (ref) {
     const auto rt = ref->probes.find(m.probe);

@@ -187,7 +187,9 @@ void write_study_tables(const StudyConfig& s, const std::vector<RunOutcome>& out
   for (const auto& m : s.metrics) {
     std::string what = m.description.empty() ? m.kind + " " + m.quantity : m.description;
     std::string ref = m.reference_text();
-    if (m.reference == StudyReference::exact && m.polynomial.empty())
+    if (m.reference == StudyReference::exact && !m.table.empty())
+      ref += " (a table of " + std::to_string(m.table.size()) + " values in " + m.variable + ")";
+    else if (m.reference == StudyReference::exact && m.polynomial.empty())
       ref += " (" + format_number(m.exact) + ")";
     if (m.reference == StudyReference::exact && !m.polynomial.empty()) {
       std::string poly;

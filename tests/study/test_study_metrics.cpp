@@ -236,6 +236,26 @@ TEST(ProbeMetrics, ProfileAgainstAnExactPolynomialInMaxAndRmsNorms) {
   EXPECT_TRUE(std::isnan(metric_error(m, run, nullptr)));
 }
 
+TEST(ProbeMetrics, ProfileAgainstATableOfPublishedValuesInterpolatedLinearly) {
+  RunOutputs run;
+  run.probes["mid"] = parabola_probe(1e-3);  // u = 4 y (1 - y), +1e-3 at y = 0.5
+  StudyMetric m;
+  m.kind = "probe";
+  m.probe = "mid";
+  m.quantity = "u";
+  m.statistic = "profile";
+  m.reference = StudyReference::exact;
+  m.variable = "y";
+  // At a sample (y = 0.5: 1 + 1e-3 against 1) and between samples: at y = 0.25 the linear
+  // interpolant of the parabola is (u(0.2) + u(0.3)) / 2 = 0.74 against 0.75.
+  m.table = {{0.5, 1.0}, {0.25, 0.75}};
+  EXPECT_NEAR(metric_error(m, run, nullptr), 0.01, 1e-14);
+  m.norm = "rms";
+  EXPECT_NEAR(metric_error(m, run, nullptr), std::sqrt((1e-6 + 1e-4) / 2.0), 1e-14);
+  m.table = {{1.5, 0.0}};  // outside the probe: no error can be formed
+  EXPECT_TRUE(std::isnan(metric_error(m, run, nullptr)));
+}
+
 TEST(ProbeMetrics, ProfileAgainstAReferenceRunAndPointValues) {
   RunOutputs run, ref;
   run.probes["mid"] = parabola_probe(2e-3);
