@@ -12,9 +12,9 @@
 /// Linear solver: Uzawa / preconditioned conjugate gradient on the pressure Schur complement
 /// S = B A^{-1} B^T (Glowinski 2003, Handbook of Numer. Anal. IX, Sec. 21), preconditioned by
 /// Cahouet & Chabard (1988): P^{-1} = c_mass K_p^{-1} + c_visc M_p^{-1} (K_p the Neumann
-/// Laplacian on the pressure mesh: a separable fast solver in a closed box, else factored once;
-/// PressurePoissonSolver.hpp; M_p lumped). Its
-/// iteration count is independent of h and of dt. Each iteration applies A^{-1} once
+/// Laplacian on the pressure mesh: a separable fast solver in closed boxes and with outflow
+/// sides, else factored once; PressurePoissonSolver.hpp; M_p lumped). Its iteration count is
+/// independent of h and of dt. Each iteration applies A^{-1} once
 /// (VelocityBlockSolver: sparse Cholesky factored once, or multigrid-CG to the relative
 /// residual inner_tol_ratio * tol: an inexact Uzawa whose outer iteration stays consistent
 /// because the inner error is 100x below the outer tolerance). The iteration starts from the

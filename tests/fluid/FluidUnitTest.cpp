@@ -416,7 +416,7 @@ TEST(PressurePoisson, FastSolverIsExactOnClosedAndPeriodicBoxes) {
   // The separable solver (PressurePoissonSolver.hpp) against the assembled K_p: K_p y = r to
   // round-off for a random zero-sum r, and the same solution, up to a constant, as the Cholesky
   // fallback (node 0 pinned), on walled, x-, y- and doubly periodic boxes with nx != ny and cell
-  // counts that are not powers of two. With an outflow side it falls back to Cholesky.
+  // counts that are not powers of two.
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (const std::array<bool, 2> periodic :
@@ -445,6 +445,64 @@ TEST(PressurePoisson, FastSolverIsExactOnClosedAndPeriodicBoxes) {
                 periodic[1], res, d.cwiseAbs().maxCoeff() / yc.cwiseAbs().maxCoeff());
     EXPECT_LT(res, 1e-12);
     EXPECT_LT(d.cwiseAbs().maxCoeff(), 1e-12 * yc.cwiseAbs().maxCoeff());
+  }
+}
+
+TEST(PressurePoisson, FastSolverWithOutflowSidesSolvesTheFixedProblemExactly) {
+  // Outflow sides fix p = 0 at their pressure nodes but the two ends (whose velocity nodes
+  // belong to the walls; FluidSolver.cpp): the separable solver with the fixed sides'
+  // transforms and the ends by a capacitance matrix (PressurePoissonSolver.hpp). K_p y = r at
+  // every free node to round-off and y = 0 at the fixed ones, for one, two opposite and two
+  // adjacent outflow sides and an outflow lid on an x-periodic box (no ends there).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  struct Case {
+    const char* name;
+    bool x_periodic;
+    std::array<bool, 4> outflow;  // bottom, right, top, left
+  };
+  for (const Case& c : {Case{"right", false, {false, true, false, false}},
+                        Case{"left", false, {false, false, false, true}},
+                        Case{"top", false, {false, false, true, false}},
+                        Case{"left and right", false, {false, true, false, true}},
+                        Case{"right and top", false, {false, true, true, false}},
+                        Case{"top, x periodic", true, {false, false, true, false}}}) {
+    SCOPED_TRACE(c.name);
+    const std::array<bool, 2> periodic{c.x_periodic, false};
+    const StructuredMesh v(1.5, 1.0, 1.0 / 20, periodic), p(1.5, 1.0, 1.0 / 10, periodic);
+    const FluidOperators ops(v, p);
+    const auto n = ops.pressure_stiffness().rows();
+    std::vector<char> fixed(static_cast<std::size_t>(n), 0);
+    for (int q = 0; q < n; ++q) {
+      const int i = p.node_i(q), j = p.node_j(q);
+      const bool on[4] = {j == 0, !c.x_periodic && i == p.nx(), j == p.ny(),
+                          !c.x_periodic && i == 0};
+      bool wall = false, open = false;  // a corner node belongs to a wall if either side is one
+      for (int k = 0; k < 4; ++k) {
+        if (!on[k]) continue;
+        (c.outflow[static_cast<std::size_t>(k)] ? open : wall) = true;
+      }
+      fixed[static_cast<std::size_t>(q)] = open && !wall;
+    }
+    const PressurePoissonSolver solver(ops, fixed);
+    ASSERT_TRUE(solver.fast());
+    Eigen::VectorXd r(n);
+    for (Eigen::Index k = 0; k < n; ++k) r[k] = fixed[static_cast<std::size_t>(k)] ? 0.0 : u(rng);
+    Eigen::VectorXd y;
+    solver.solve(r, y);
+    const Eigen::VectorXd ky = ops.pressure_stiffness() * y;
+    double res = 0.0, at_fixed = 0.0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (fixed[static_cast<std::size_t>(k)])
+        at_fixed = std::max(at_fixed, std::abs(y[k]));
+      else
+        res = std::max(res, std::abs(ky[k] - r[k]));
+    }
+    std::printf(
+        "outflow %s: |K y - r| on the free nodes %.1e (|y| %.2f), |y| at fixed nodes %.1e\n",
+        c.name, res, y.cwiseAbs().maxCoeff(), at_fixed);
+    EXPECT_LT(res, 1e-12);
+    EXPECT_EQ(at_fixed, 0.0);
   }
 }
 
