@@ -259,6 +259,24 @@ void check_bodies(SceneConfig& c) {
         break;
       }
     }
+    // Dense suspensions under the traction coupling: its uniform traction is far from a dense
+    // array's, and the drag it gives is too high (docs/validation.md, settling square arrays
+    // against Sangani & Acrivos 1982: +4.2 % at area fraction 0.1, +11 % at 0.2, +108 % at 0.4
+    // at nu dt / h^2 = 410; +4.7 ... +13.6 % at 0.82). Area fraction of the bodies it carries.
+    double carried = 0.0;
+    for (std::size_t k = 0; k < share.size(); ++k)
+      if (share[k] >= 0.5) carried += particles::make_shape(p.bodies[k])->area();
+    const double fraction = carried / (f.lx * f.ly);
+    if (fraction >= 0.1) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.3g", fraction);
+      c.warnings.push_back(
+          "/rigidity/coupling: bodies with a traction share >= 1/2 fill an area fraction " +
+          std::string(text) +
+          " of the domain; in dense creeping suspensions the traction coupling's drag is too "
+          "high (settling square arrays: +4 % at 0.1, +11 % at 0.2, 2x at 0.4; "
+          "docs/validation.md, issue 12), more so where packed locally");
+    }
     if (!share.empty() && *std::max_element(share.begin(), share.end()) > 0.5 && f.beta > 0.0)
       c.warnings.push_back("/fluid/beta = " + fmt(f.beta) +
                            " with the traction coupling: the viscous solve of Eq. 29 does not "

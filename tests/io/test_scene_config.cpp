@@ -216,6 +216,22 @@ TEST(SceneConfig, Bdf2TimeSchemeTakesTheWholeViscosityAndRefusesOtherShares) {
   EXPECT_THROW(parse_scene(cavity, "c.json", {"fluid.time_scheme=bdf3"}), ConfigError);
 }
 
+TEST(SceneConfig, DenseCreepingSuspensionUnderTheTractionCouplingIsWarnedAbout) {
+  // A square array of cylinders in creeping flow (one disk in a doubly periodic box, eta = 10,
+  // traction share 1): the traction coupling's drag is measured too high from area fraction
+  // 0.1 on (docs/validation.md); below, no warning.
+  const auto scene = [](double radius) {
+    return R"({"name": "a", "domain": {"lx": 1, "ly": 1, "periodic": {"x": true, "y": true}},
+      "time": {"end": 0.1, "dt": 0.01}, "fluid": {"h": 0.03125, "viscosity": 10},
+      "particles": {"mesh_h": 0.03125, "list": [{"x": 0.5, "y": 0.5, "radius": )" +
+           std::to_string(radius) + R"(, "density": 1.1}]}})";
+  };
+  const auto dense = parse_scene(scene(0.26), "a.json");  // area fraction 0.21
+  ASSERT_EQ(dense.warnings.size(), 1u);
+  EXPECT_NE(dense.warnings[0].find("area fraction 0.212"), std::string::npos) << dense.warnings[0];
+  EXPECT_TRUE(parse_scene(scene(0.1), "a.json").warnings.empty());  // 0.031
+}
+
 TEST(SceneConfig, OverrideWithoutEqualsIsRejected) {
   EXPECT_THROW(parse_scene(kDry, "t.json", {"time.dt"}), ConfigError);
 }
