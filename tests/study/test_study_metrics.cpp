@@ -215,16 +215,22 @@ ProbeProfile parabola_probe(double bump) {
   return p;
 }
 
-TEST(ProbeMetrics, ProfileAgainstAnExactPolynomialInMaxAndRmsNorms) {
-  RunOutputs run;
-  run.probes["mid"] = parabola_probe(1e-3);
+/// The profile of u along probe `probe` against an exact reference in y (set by the caller).
+StudyMetric exact_profile_of_u(const std::string& probe) {
   StudyMetric m;
   m.kind = "probe";
-  m.probe = "mid";
+  m.probe = probe;
   m.quantity = "u";
   m.statistic = "profile";
   m.reference = StudyReference::exact;
   m.variable = "y";
+  return m;
+}
+
+TEST(ProbeMetrics, ProfileAgainstAnExactPolynomialInMaxAndRmsNorms) {
+  RunOutputs run;
+  run.probes["mid"] = parabola_probe(1e-3);
+  StudyMetric m = exact_profile_of_u("mid");
   m.polynomial = {{1, 4.0}, {2, -4.0}};
   EXPECT_NEAR(metric_error(m, run, nullptr), 1e-3, 1e-15);
   m.norm = "rms";
@@ -239,13 +245,7 @@ TEST(ProbeMetrics, ProfileAgainstAnExactPolynomialInMaxAndRmsNorms) {
 TEST(ProbeMetrics, ProfileAgainstATableOfPublishedValuesInterpolatedLinearly) {
   RunOutputs run;
   run.probes["mid"] = parabola_probe(1e-3);  // u = 4 y (1 - y), +1e-3 at y = 0.5
-  StudyMetric m;
-  m.kind = "probe";
-  m.probe = "mid";
-  m.quantity = "u";
-  m.statistic = "profile";
-  m.reference = StudyReference::exact;
-  m.variable = "y";
+  StudyMetric m = exact_profile_of_u("mid");
   // At a sample (y = 0.5: 1 + 1e-3 against 1) and between samples: at y = 0.25 the linear
   // interpolant of the parabola is (u(0.2) + u(0.3)) / 2 = 0.74 against 0.75.
   m.table = {{0.5, 1.0}, {0.25, 0.75}};
