@@ -133,6 +133,51 @@ Mat2 ConformationRheology::expm(const Mat2& m) {
   return {es * (c + g * n00), es * g * m[1], es * g * m[2], es * (c - g * n00)};
 }
 
+std::array<Mat2, ConformationRheology::n_gauss + 1> ConformationRheology::expm_gauss_times(
+    const Mat2& m, double dt) {
+  static_assert(n_gauss == 3, "the times below assume the symmetric 3-point rule");
+  // exp(t M) = e^{t s} (cosh(t d) I + sinh(t d) / d N), N = M - s I, N^2 = delta I, d^2 = delta
+  // (expm() above), at t = s_1 -+ b (s_0, s_2), s_1 and 2 s_1 (dt), s_1 = dt / 2, b = dt x_2 / 2.
+  const double t1 = 0.5 * dt;
+  const double b = 0.5 * dt * gauss_nodes()[2];
+  const double s = 0.5 * (m[0] + m[3]);
+  const double n00 = m[0] - s;
+  const double delta = n00 * n00 + m[1] * m[2];
+  std::array<double, 4> t{t1 - b, t1, t1 + b, dt};
+  std::array<double, 4> c{};               // cosh(t d) (cos for delta < 0)
+  std::array<double, 4> g{};               // sinh(t d) / d (sin(t |d|) / |d|)
+  if (std::abs(delta) * dt * dt < 1e-8) {  // expm()'s series to O(delta^2), per time
+    for (int k = 0; k < 4; ++k) {
+      const double dk = delta * t[k] * t[k];
+      c[k] = 1.0 + dk / 2.0 + dk * dk / 24.0;
+      g[k] = t[k] * (1.0 + dk / 6.0 + dk * dk / 120.0);
+    }
+  } else {
+    const bool hyperbolic = delta > 0.0;
+    const double d = std::sqrt(std::abs(delta));
+    const auto ch = [&](double x) { return hyperbolic ? std::cosh(x) : std::cos(x); };
+    const auto sn = [&](double x) { return hyperbolic ? std::sinh(x) : std::sin(x); };
+    const double c1 = ch(t1 * d), s1 = sn(t1 * d), cb = ch(b * d), sb = sn(b * d);
+    // s_0 directly (t1 - b by the addition formula cancels where the functions are large);
+    // s_2 = t1 + b and dt = 2 t1 by cosh(x + y) = cosh x cosh y + sinh x sinh y, sinh(x + y) =
+    // sinh x cosh y + cosh x sinh y (cos(x + y) = cos x cos y - sin x sin y, sin alike): sums of
+    // positive terms for the hyperbolic case, bounded ones for the circular.
+    const double sign = hyperbolic ? 1.0 : -1.0;
+    c = {ch(t[0] * d), c1, c1 * cb + sign * s1 * sb, c1 * c1 + sign * s1 * s1};
+    const std::array<double, 4> sh{sn(t[0] * d), s1, s1 * cb + c1 * sb, 2.0 * s1 * c1};
+    for (int k = 0; k < 4; ++k) g[k] = sh[static_cast<std::size_t>(k)] / d;
+  }
+  // e^{t s}: e^{t1 s} and e^{b s}.
+  const double e1 = std::exp(t1 * s);
+  const double eb = std::exp(b * s);
+  const std::array<double, 4> es{e1 / eb, e1, e1 * eb, e1 * e1};
+  std::array<Mat2, 4> out;
+  for (std::size_t k = 0; k < 4; ++k)
+    out[k] = {es[k] * (c[k] + g[k] * n00), es[k] * g[k] * m[1], es[k] * g[k] * m[2],
+              es[k] * (c[k] - g[k] * n00)};
+  return out;
+}
+
 Sym2 ConformationRheology::congruence(const Mat2& e, const Sym2& s) {
   const Mat2 sm{s[0], s[1], s[1], s[2]};
   const Mat2 es = mul(e, sm);
@@ -145,14 +190,12 @@ Sym2 ConformationRheology::congruence(const Mat2& e, const Sym2& s) {
 /// the integral by 3-point Gauss-Legendre (Abramowitz & Stegun 25.4.29).
 Sym2 ConformationRheology::linear_update(const Sym2& c, const Mat2& a, double source_time,
                                          double dt) {
-  auto scaled = [&](double t) { return Mat2{a[0] * t, a[1] * t, a[2] * t, a[3] * t}; };
-  Sym2 out = congruence(expm(scaled(dt)), c);
-  const auto& xg = gauss_nodes();
+  const auto e = expm_gauss_times(a, dt);
+  Sym2 out = congruence(e[n_gauss], c);
   const auto& wg = gauss_weights();
   const Sym2 id{1.0, 0.0, 1.0};
   for (int q = 0; q < n_gauss; ++q) {
-    const double s = 0.5 * dt * (1.0 + xg[q]);
-    const auto ee = congruence(expm(scaled(s)), id);
+    const auto ee = congruence(e[static_cast<std::size_t>(q)], id);
     const double w = wg[q] * 0.5 * dt / source_time;
     for (int k = 0; k < 3; ++k) out[k] += w * ee[k];
   }

@@ -158,14 +158,21 @@ class ConformationRheology : public Rheology {
   /// Exact update over dt of dC/dt = A C + C A^T + I / source_time for constant A (see the
   /// file comment): SPD for SPD c, any A, dt and source_time > 0.
   static Sym2 linear_update(const Sym2& c, const Mat2& a, double source_time, double dt);
-  /// exp(M) of a 2x2 matrix, closed form (Cayley-Hamilton).
-  static Mat2 expm(const Mat2& m);
   /// E S E^T for symmetric S; returns the symmetric result.
   static Sym2 congruence(const Mat2& e, const Sym2& s);
+
+ public:
   /// 3-point Gauss-Legendre nodes on [-1, 1] and weights (Abramowitz & Stegun 25.4.29).
   static constexpr int n_gauss = 3;
   static const std::array<double, n_gauss>& gauss_nodes();
   static const std::array<double, n_gauss>& gauss_weights();
+  /// exp(M) of a 2x2 matrix, closed form (Cayley-Hamilton).
+  static Mat2 expm(const Mat2& m);
+  /// exp(s_q M) at the Gauss times s_q = dt (1 + x_q) / 2 of [0, dt] (q = 0, 1, 2) and exp(dt M)
+  /// (index 3): expm()'s closed form with the factors of the four times from those at dt/2 and
+  /// dt x_2 / 2 by the addition formulas (the nodes are symmetric; s_0 directly), two
+  /// exponentials and six hyperbolic (or circular) functions instead of twelve.
+  static std::array<Mat2, n_gauss + 1> expm_gauss_times(const Mat2& m, double dt);
 
  private:
   double eta_s_;

@@ -29,15 +29,15 @@ ConformationRheology::Sym2 FenePRheology::stress_function(const Sym2& c) const {
 ///   C(f_bar) = e^{-f_bar dt/lambda} M_0 + sum_q w_q e^{-f_bar s_q/lambda} P_q,
 ///   M_0 = exp(L dt) C^n exp(L dt)^T,  P_q = exp(L s_q) exp(L s_q)^T,
 /// with the 3-point Gauss-Legendre nodes s_q and weights w_q (including 1/lambda), so the
-/// matrices are built once and the scalar equation for f_bar costs four exponentials an
-/// iteration.
+/// matrices are built once and the scalar equation for f_bar costs two exponentials an
+/// iteration (the four decays are products of two).
 ConformationRheology::Sym2 FenePRheology::local_update(const Sym2& c, const Mat2& l,
                                                        double dt) const {
   const double lambda = relaxation_time();
   const double l2 = l2_;
   const double f0 = peterlin_factor(c);
-  auto scaled = [&](double t) { return Mat2{l[0] * t, l[1] * t, l[2] * t, l[3] * t}; };
-  const Sym2 m0 = congruence(expm(scaled(dt)), c);
+  const auto e = expm_gauss_times(l, dt);
+  const Sym2 m0 = congruence(e[n_gauss], c);
   const auto& xg = gauss_nodes();
   const auto& wg = gauss_weights();
   const Sym2 id{1.0, 0.0, 1.0};
@@ -45,16 +45,28 @@ ConformationRheology::Sym2 FenePRheology::local_update(const Sym2& c, const Mat2
   std::array<double, n_gauss> s, w;
   for (int q = 0; q < n_gauss; ++q) {
     s[q] = 0.5 * dt * (1.0 + xg[q]);
-    p[q] = congruence(expm(scaled(s[q])), id);
+    p[q] = congruence(e[static_cast<std::size_t>(q)], id);
     w[q] = wg[q] * 0.5 * dt / lambda;
   }
+  // The decays e^{-x dt/lambda} and e^{-x s_q/lambda}: the Gauss nodes are symmetric (s_1 =
+  // dt/2, s_2 - s_1 = s_1 - s_0), so all four are products of e^{-x s_0/lambda} and
+  // r = e^{-x (s_1 - s_0)/lambda}, each <= 1 (no overflow): two exponentials instead of four.
+  static_assert(n_gauss == 3, "the decays below assume the 3-point rule");
+  auto decays = [&](double x, std::array<double, n_gauss>& eq) {
+    const double r = std::exp(-x * (s[1] - s[0]) / lambda);
+    eq[0] = std::exp(-x * s[0] / lambda);
+    eq[1] = eq[0] * r;
+    eq[2] = eq[1] * r;
+    return eq[1] * eq[1];  // e^{-x dt/lambda}
+  };
   // T(x) = tr C(x) and its derivative dT/dx (both terms decrease with x).
   auto trace = [&](double x, double& slope) {
-    const double e0 = std::exp(-x * dt / lambda);
+    std::array<double, n_gauss> eq;
+    const double e0 = decays(x, eq);
     double t = e0 * (m0[0] + m0[2]);
     slope = -(dt / lambda) * t;
     for (int q = 0; q < n_gauss; ++q) {
-      const double tq = w[q] * std::exp(-x * s[q] / lambda) * (p[q][0] + p[q][2]);
+      const double tq = w[q] * eq[q] * (p[q][0] + p[q][2]);
       t += tq;
       slope -= (s[q] / lambda) * tq;
     }
@@ -83,10 +95,11 @@ ConformationRheology::Sym2 FenePRheology::local_update(const Sym2& c, const Mat2
     x = next;
     if (done || (std::isfinite(hi) && hi - lo <= 1e-15 * hi)) break;
   }
-  const double e0 = std::exp(-x * dt / lambda);
+  std::array<double, n_gauss> eq;
+  const double e0 = decays(x, eq);
   Sym2 out{e0 * m0[0], e0 * m0[1], e0 * m0[2]};
   for (int q = 0; q < n_gauss; ++q) {
-    const double wq = w[q] * std::exp(-x * s[q] / lambda);
+    const double wq = w[q] * eq[q];
     for (int k = 0; k < 3; ++k) out[k] += wq * p[q][k];
   }
   return out;

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "fluid/ConformationRheology.hpp"
 #include "fluid/FluidSolver.hpp"
 #include "fluid/OldroydBRheology.hpp"
 #include "fluid/Rheology.hpp"
@@ -111,6 +112,30 @@ StartUp run(const FluidOptions& o, double dt, double t_end, double t_check, doub
     r.column_u[j] = s.velocity_x()[k];
   }
   return r;
+}
+
+TEST(ConformationUpdate, ExponentialsAtTheGaussTimesAgreeWithTheClosedForm) {
+  // expm_gauss_times (addition formulas) against expm() at each of its four times, for real
+  // (hyperbolic), complex (circular) and nearly repeated eigenvalues, a large and a tiny dt.
+  using CR = ConformationRheology;
+  const double x2 = CR::gauss_nodes()[2];
+  for (const CR::Mat2& m : {CR::Mat2{0.3, 2.0, 0.5, -0.7}, CR::Mat2{-0.2, 3.0, -1.5, 0.4},
+                            CR::Mat2{1.0, 1e-6, 0.0, 1.0}, CR::Mat2{-40.0, 15.0, -8.0, 25.0}}) {
+    for (double dt : {1e-3, 0.05, 0.7}) {
+      const auto e = CR::expm_gauss_times(m, dt);
+      const double t[4] = {0.5 * dt * (1.0 - x2), 0.5 * dt, 0.5 * dt * (1.0 + x2), dt};
+      for (int k = 0; k < 4; ++k) {
+        const CR::Mat2 ref = CR::expm({m[0] * t[k], m[1] * t[k], m[2] * t[k], m[3] * t[k]});
+        double scale = 0.0, err = 0.0;
+        for (int i = 0; i < 4; ++i) {
+          scale = std::max(scale, std::abs(ref[i]));
+          err = std::max(err, std::abs(e[static_cast<std::size_t>(k)][i] - ref[i]));
+        }
+        EXPECT_LT(err, 1e-13 * scale) << "m = (" << m[0] << ", " << m[1] << ", " << m[2] << ", "
+                                      << m[3] << "), dt = " << dt << ", time " << k;
+      }
+    }
+  }
 }
 
 TEST(OldroydBCouette, StartUpMatchesHomogeneousShearAndSteadyValues) {
