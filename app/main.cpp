@@ -95,8 +95,15 @@ int cmd_run(const SceneArgs& a) {
   dlm::app::RunControl control{dir, a.quiet, std::nullopt};
   if (!a.restart.empty()) {  // checked before anything is written
     control.restart = dlm::io::read_checkpoint(a.restart);
-    const auto diff =
-        dlm::io::restart_differences(control.restart->resolved_json, config.resolved_json);
+    // The checkpoint's scene read again by this reader: keys added since it was written take
+    // their defaults, which keep the behaviour of the version that wrote it (a checkpoint of an
+    // older version restarts). A scene this reader refuses is compared as written.
+    std::string saved = control.restart->resolved_json;
+    try {
+      saved = dlm::io::parse_scene(saved, a.scene).resolved_json;
+    } catch (const ConfigError&) {
+    }
+    const auto diff = dlm::io::restart_differences(saved, config.resolved_json);
     if (!diff.empty()) {
       std::string what;
       for (std::size_t i = 0; i < diff.size() && i < 10; ++i) what += "\n  " + diff[i];

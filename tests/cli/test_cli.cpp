@@ -12,7 +12,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
+
+#include "io/Checkpoint.hpp"
 #include "tests/cli/Shell.hpp"
 
 namespace {
@@ -680,6 +683,31 @@ TEST(Restart, CheckpointEveryWritesLessOftenAndTheEndState) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(slurp(more / "run.json").find("\"restart_step\": 30.0"), std::string::npos);
   for (const auto& d : {every, sparse, more}) fs::remove_all(d);
+}
+
+TEST(Restart, ACheckpointWithoutAKeyAddedSinceRestartsWithItsDefault) {
+  // A checkpoint written before fluid.time_scheme existed has no such key in its scene: read
+  // again by this reader it takes the default ("splitting", the only scheme then), so the
+  // restart is accepted and continues as a straight run does. A different value is refused.
+  const fs::path a = run_dir("older_a"), b = run_dir("older_b"), c = run_dir("older_c");
+  ASSERT_EQ(run("run " + kCoarseDkt + " --set time.end=0.05 --out " + a.string()).code, 0);
+  const std::string path = (a / "checkpoint.h5").string();
+  dlm::io::Checkpoint old = dlm::io::read_checkpoint(path);
+  auto scene = nlohmann::json::parse(old.resolved_json);
+  ASSERT_EQ(scene["fluid"].erase("time_scheme"), 1u);
+  dlm::io::write_checkpoint(path, old.state, scene.dump(2));
+  const Result r =
+      run("run " + kCoarseDkt + " --set time.end=0.1 --out " + b.string() + " --restart " + path);
+  EXPECT_EQ(r.code, 0) << r.output;
+  const Result other = run("run " + kCoarseDkt +
+                           " --set time.end=0.1 --set fluid.time_scheme=bdf2 --set fluid.alpha=1 "
+                           "--set fluid.beta=0 --out " +
+                           c.string() + " --restart " + path);
+  EXPECT_EQ(other.code, 2) << other.output;
+  EXPECT_NE(other.output.find("/fluid/time_scheme: checkpoint \"splitting\", scene \"bdf2\""),
+            std::string::npos)
+      << other.output;
+  for (const auto& d : {a, b, c}) fs::remove_all(d);
 }
 
 TEST(Restart, AgainstADifferentSceneIsRefused) {
