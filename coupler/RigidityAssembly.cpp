@@ -26,7 +26,7 @@ RigidityProblem assemble_rigidity_problem(const std::vector<RigidBodyInput>& bod
   Eigen::VectorXd u_star(2 * nl), u_old(2 * nl);
   for (Eigen::Index i = 0; i < nl; ++i) {
     const int g = global[i];
-    p.d[i] = f.inertia * f.density * (*f.lumped_mass)[g] / f.dt;  // D = rho_f m_i / dt
+    p.d[i] = f.inertia * f.density * (*f.lumped_mass)[g] / f.dt;  // D = inertia rho_f m_i / dt
     p.fixed[i] = (*f.fixed)[g];
     u_star[i] = (*f.u_star)[g];
     u_star[nl + i] = (*f.v_star)[g];
