@@ -117,10 +117,13 @@ void FluidSolver::check_wall_flux() const {
 }
 
 void FluidSolver::update_wall_data(double t) {
+  // Both sub-steps of a step ask for t_{n+1}: evaluate (and check the flux) once.
+  if (t == wall_time_) return;
   if (!wall_data_) {
     if (!walls_.time_dependent()) return;
     walls_.fill(mesh_, wall_x_, wall_y_, t);  // 0 at interior and outflow nodes
     check_wall_flux();
+    wall_time_ = t;  // after the check: a refused flux is refused again
     return;
   }
   for (int n = 0; n < mesh_.n_nodes(); ++n) {
@@ -131,6 +134,7 @@ void FluidSolver::update_wall_data(double t) {
     wall_y_[n] = u[1];
   }
   check_wall_flux();
+  wall_time_ = t;
 }
 
 void FluidSolver::impose_walls() {

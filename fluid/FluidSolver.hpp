@@ -50,6 +50,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -124,7 +125,10 @@ class FluidSolver {
   /// the next sub-step on: each sub-step evaluates it at its t_next (empty function = the
   /// constant options.walls). Used for unsteady exact solutions (start-up Poiseuille flow).
   /// Each evaluation checks zero net flux (std::invalid_argument otherwise).
-  void set_wall_data(WallData f) { wall_data_ = std::move(f); }
+  void set_wall_data(WallData f) {
+    wall_data_ = std::move(f);
+    wall_time_ = std::numeric_limits<double>::quiet_NaN();
+  }
   /// (u, v, p) at (x, y) by P1 interpolation (velocity on the h mesh, pressure on the 2h mesh).
   /// Throws std::out_of_range for a point outside the rectangle (see StructuredMesh::locate).
   FluidSample sample(double x, double y) const;
@@ -187,6 +191,7 @@ class FluidSolver {
   std::unique_ptr<AdvectionScheme> advection_;
   BodyForce body_force_;
   WallData wall_data_;
+  double wall_time_ = std::numeric_limits<double>::quiet_NaN();  // t of wall_x_, wall_y_
   Eigen::VectorXd load_x_;  // nodal load (set_nodal_load); empty = none
   Eigen::VectorXd load_y_;
   Eigen::VectorXd ux_;
