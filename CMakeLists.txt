@@ -26,6 +26,10 @@ find_package(CLI11 2 CONFIG REQUIRED)
 # FFTW 3 (the fluid's fast pressure Poisson solver); Debian ships no CMake config, pkg-config it.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# MPI (core/Parallel.hpp: runs of several processes) and PETSc 3.18 (the distributed velocity
+# solver, fluid/PetscVelocityBlock.hpp); Debian's petsc-dev brings Open MPI and hypre.
+find_package(MPI REQUIRED COMPONENTS C)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc>=3.18)
 if(DLMFD_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
 endif()
