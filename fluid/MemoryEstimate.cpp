@@ -32,8 +32,12 @@ std::size_t estimate_memory_bytes(const FluidOptions& options) {
                                          core::Parameters::with_defaults(
                                              solver.parameters, options.velocity_solver.parameters),
                                          n_interior, 1.0);  // rho / dt > 0
-  const double factor_bytes = multigrid ? n_factors * 18.0 * 8.0 * n_v
-                                        : n_factors * 12.0 * per_row * n_interior;  // value + row
+  // "petsc" (PetscVelocityBlock.hpp), per process: the AIJ block (7 non-zeros per row, value +
+  // column) about twice over for GAMG's levels, and 8 vectors (CG's, the gathered solution).
+  const bool petsc = options.velocity_solver.name == "petsc";
+  const double factor_bytes = petsc       ? n_factors * (2.0 * 7.0 * 12.0 + 64.0) * n_interior
+                              : multigrid ? n_factors * 18.0 * 8.0 * n_v
+                                          : n_factors * 12.0 * per_row * n_interior;
   // Everything else (matrices, assembly triplets at their transient peak, fields, the pressure
   // factor): measured ~870 bytes per velocity node (ru_maxrss of bench_fluid: 49, 207, 488 MB
   // at h = 1/48, 1/96, 1/144). 20 % margin on top, plus 4 MB of fixed overhead.

@@ -140,7 +140,7 @@ StokesSolver::Result StokesSolver::solve(const Eigen::VectorXd& fx, const Eigen:
   Eigen::VectorXd wy;
   Eigen::VectorXd vx;
   Eigen::VectorXd vy;
-  if (block_->uses_multigrid() && ux.size() == n_nodes && uy.size() == n_nodes) {
+  if (block_->iterative() && ux.size() == n_nodes && uy.size() == n_nodes) {
     vx = block_->restrict(ux);
     vy = block_->restrict(uy);
   }

@@ -9,12 +9,14 @@
 #endif
 
 #include "fluid/FluidFailure.hpp"
+#include "fluid/PetscVelocityBlock.hpp"
 
 namespace dlm::fluid {
 
 namespace {
 
 constexpr int kMaxMultigridIterations = 100;
+constexpr int kMaxPetscIterations = 1000;
 
 /// Threads for the two independent components: at most 2, at most the OpenMP limit.
 int component_threads() {
@@ -29,7 +31,7 @@ int component_threads() {
 
 VelocityBlockSolver::VelocityBlockSolver(const FluidOperators& ops,
                                          const std::vector<char>& dirichlet, double c_mass,
-                                         double c_visc, bool multigrid, double tol,
+                                         double c_visc, Method method, double tol,
                                          double cg_max_condition)
     : c_mass_(c_mass), c_visc_(c_visc), to_interior_(dirichlet.size(), -1), tol_(tol) {
   for (std::size_t n = 0; n < dirichlet.size(); ++n) {
@@ -57,9 +59,28 @@ VelocityBlockSolver::VelocityBlockSolver(const FluidOperators& ops,
     a_id_.setFromTriplets(t.begin(), t.end());
     a_id_.makeCompressed();
   }
-  if (multigrid)
+  if (method == Method::structured)
     mg_ = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc, cg_max_condition);
-  if (mg_) return;  // no factor needed
+  if (mg_) return;                // no factor needed
+  if (method == Method::petsc) {  // the whole (symmetric) A_II, on every process
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(static_cast<std::size_t>(a_full_.nonZeros()));
+    for (int r = 0; r < a_full_.outerSize(); ++r) {
+      if (to_interior_[r] < 0) continue;
+      for (FluidOperators::Matrix::InnerIterator it(a_full_, r); it; ++it)
+        if (to_interior_[it.col()] >= 0)
+          t.emplace_back(to_interior_[r], to_interior_[it.col()], it.value());
+    }
+    Eigen::SparseMatrix<double, Eigen::RowMajor> a_ii(n_interior(), n_interior());
+    a_ii.setFromTriplets(t.begin(), t.end());
+    // The diagonal preconditions a well-conditioned block best, as on the structured path:
+    // its condition bound from the stencil's symbol where the mesh has one (no hierarchy is
+    // built for the probe), else GAMG.
+    const auto probe = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc, 1e300);
+    const bool jacobi = probe && cg_max_condition > 0.0 && probe->condition() <= cg_max_condition;
+    petsc_ = std::make_unique<PetscVelocityBlock>(a_ii, jacobi);
+    return;
+  }
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<std::size_t>(a_full_.nonZeros()));
   for (int r = 0; r < a_full_.outerSize(); ++r) {
@@ -101,8 +122,14 @@ void VelocityBlockSolver::extend(const Eigen::VectorXd& interior, Eigen::VectorX
   for (int k = 0; k < n_interior(); ++k) full[interior_[k]] = interior[k];
 }
 
+VelocityBlockSolver::~VelocityBlockSolver() = default;
+
+bool VelocityBlockSolver::uses_diagonal_cg() const {
+  return (mg_ && mg_->diagonal_only()) || (petsc_ && petsc_->jacobi());
+}
+
 void VelocityBlockSolver::solve_interior(Eigen::VectorXd& rx, Eigen::VectorXd& ry) const {
-  if (mg_) {
+  if (iterative()) {
     Eigen::VectorXd x;
     Eigen::VectorXd y;
     solve_interior(rx, ry, x, y, tol_);
@@ -121,10 +148,15 @@ void VelocityBlockSolver::solve_interior(Eigen::VectorXd& rx, Eigen::VectorXd& r
 
 void VelocityBlockSolver::solve_interior(const Eigen::VectorXd& bx, const Eigen::VectorXd& by,
                                          Eigen::VectorXd& x, Eigen::VectorXd& y, double tol) const {
-  if (!mg_) {
+  if (!iterative()) {
     x = bx;
     y = by;
     solve_interior(x, y);
+    return;
+  }
+  if (petsc_) {  // distributed over the processes: one component after the other
+    mg_iterations_[0] += petsc_->solve(bx, x, tol, kMaxPetscIterations);
+    mg_iterations_[1] += petsc_->solve(by, y, tol, kMaxPetscIterations);
     return;
   }
   // Exceptions must not leave an OpenMP region: keep the first message, rethrow after.
@@ -149,7 +181,7 @@ void VelocityBlockSolver::solve_full(const Eigen::VectorXd& fx, const Eigen::Vec
   // Dirichlet lifting: f_I - A_ID u_D.
   Eigen::VectorXd rx = lifted_rhs(fx, udx);
   Eigen::VectorXd ry = lifted_rhs(fy, udy);
-  if (mg_) {
+  if (iterative()) {
     Eigen::VectorXd gx;
     Eigen::VectorXd gy;
     if (ux.size() == n_nodes() && uy.size() == n_nodes()) {  // initial guess
@@ -173,12 +205,13 @@ void VelocityBlockSolver::solve_full(const Eigen::VectorXd& fx, const Eigen::Vec
 }
 
 std::size_t VelocityBlockSolver::factor_nonzeros() const {
-  if (mg_) return 0;
+  if (iterative()) return 0;
   return static_cast<std::size_t>(llt_.matrixL().nestedExpression().nonZeros());
 }
 
 std::size_t VelocityBlockSolver::memory_bytes() const {
   return factor_nonzeros() * (sizeof(double) + sizeof(int)) + (mg_ ? mg_->memory_bytes() : 0) +
+         (petsc_ ? petsc_->memory_bytes() : 0) +
          static_cast<std::size_t>(a_id_.nonZeros()) * (sizeof(double) + sizeof(int)) +
          static_cast<std::size_t>(a_full_.nonZeros()) * (sizeof(double) + sizeof(int)) +
          (interior_.size() + to_interior_.size()) * sizeof(int);
@@ -187,24 +220,27 @@ std::size_t VelocityBlockSolver::memory_bytes() const {
 namespace {
 core::ParameterSpec inner_tol_ratio_spec() {
   return core::number("inner_tol_ratio", 1e-2, 0.0, 1.0, "",
-                      "multigrid velocity solves stop at this ratio x solver_tol (inexact Uzawa "
+                      "iterative velocity solves stop at this ratio x solver_tol (inexact Uzawa "
                       "inner solves)",
                       true);
 }
 
 VelocitySolverRegistry::Entry entry(std::string name, std::string description,
                                     std::vector<core::ParameterSpec> parameters,
-                                    VelocitySolverInfo info) {
+                                    VelocitySolverInfo info, bool petsc = false) {
   return {std::move(name), std::move(description), std::move(parameters),
-          [want = info.wants_multigrid](const core::Parameters& p, const FluidOperators& ops,
-                                        const std::vector<char>& dirichlet, double c_mass,
-                                        double c_visc, double solver_tol) {
+          [want = info.wants_multigrid, petsc](const core::Parameters& p, const FluidOperators& ops,
+                                               const std::vector<char>& dirichlet, double c_mass,
+                                               double c_visc, double solver_tol) {
+            using Method = VelocityBlockSolver::Method;
             const double n_interior =
                 static_cast<double>(std::count(dirichlet.begin(), dirichlet.end(), 0));
             const double ratio = p.has("inner_tol_ratio") ? p.number("inner_tol_ratio") : 1e-2;
             const double cg = p.has("cg_max_condition") ? p.number("cg_max_condition") : 0.0;
-            return std::make_unique<VelocityBlockSolver>(ops, dirichlet, c_mass, c_visc,
-                                                         want(p, n_interior, c_mass),
+            const Method method = petsc                         ? Method::petsc
+                                  : want(p, n_interior, c_mass) ? Method::structured
+                                                                : Method::cholesky;
+            return std::make_unique<VelocityBlockSolver>(ops, dirichlet, c_mass, c_visc, method,
                                                          std::max(ratio * solver_tol, 1e-14), cg);
           },
           std::move(info)};
@@ -221,7 +257,7 @@ const VelocitySolverRegistry& velocity_solver_registry() {
                             "unknowns per component from which multigrid is used"),
               core::number("cg_max_condition", 6.0, 0.0, 1e12, "",
                            "a block whose condition bound is at most this is solved by CG "
-                           "with the diagonal instead of multigrid-CG (0: never)"),
+                           "with the diagonal, not with multigrid (0: never)"),
               inner_tol_ratio_spec()},
              {[](const core::Parameters& p, double n_interior, double c_mass) {
                return c_mass > 0.0 &&
@@ -231,7 +267,15 @@ const VelocitySolverRegistry& velocity_solver_registry() {
              {[](const core::Parameters&, double, double) { return false; }}),
        entry("multigrid", "CG with a geometric multigrid V-cycle on the nested meshes",
              {inner_tol_ratio_spec()},
-             {[](const core::Parameters&, double, double) { return true; }})});
+             {[](const core::Parameters&, double, double) { return true; }}),
+       entry("petsc",
+             "PETSc CG, distributed over the processes of an mpirun: with the diagonal for a "
+             "well-conditioned block, else with algebraic multigrid (GAMG)",
+             {core::number("cg_max_condition", 6.0, 0.0, 1e12, "",
+                           "a block whose condition bound is at most this is solved by CG "
+                           "with the diagonal, not with multigrid (0: never)"),
+              inner_tol_ratio_spec()},
+             {[](const core::Parameters&, double, double) { return false; }}, true)});
   return registry;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file VelocityBlockSolver.hpp
 /// Solver of the scalar velocity block A = c_mass M + c_visc K of Eqs. 28 and 29 with Dirichlet
-/// nodes eliminated: A_II u_I = f_I - A_ID u_D. A_II is SPD and fixed for fixed dt. Two methods,
+/// nodes eliminated: A_II u_I = f_I - A_ID u_D. A_II is SPD and fixed for fixed dt. Methods,
 /// chosen by name (FluidOptions::velocity_solver, velocity_solver_registry() below, each name
 /// with its parameters), the two components in parallel (OpenMP, one thread each):
 ///  - "cholesky": factored once by sparse Cholesky (Eigen::SimplicialLLT, AMD ordering); each
@@ -18,6 +18,9 @@
 ///    On the structured path a block whose condition bound is at most cg_max_condition (a
 ///    mass-dominated block, c_visc / (c_mass h^2) small) is solved by CG with the diagonal
 ///    instead of multigrid-CG (VelocityMultigrid.hpp), the rest by multigrid-CG.
+///  - "petsc": CG with PETSc's algebraic multigrid, the matrix and the solve distributed over the
+///    processes of an mpirun (PetscVelocityBlock.hpp; issue 18, first stage), to the relative
+///    residual `tol` from an initial guess; one process works too. Any mesh and boundaries.
 /// Parameters: multigrid_min_nodes, cg_max_condition ("auto"), inner_tol_ratio ("auto",
 /// "multigrid": the iterative solves stop at inner_tol_ratio x the fluid's solver_tol, floored
 /// at 1e-14).
@@ -39,15 +42,22 @@
 
 namespace dlm::fluid {
 
+class PetscVelocityBlock;
+
 class VelocityBlockSolver {
  public:
-  /// `dirichlet[n]` != 0 marks prescribed velocity nodes. `multigrid`: use the structured
-  /// (multigrid or, below `cg_max_condition`, diagonal-CG) path where the mesh allows it (else
-  /// Cholesky); `tol`: relative residual of the iterative solves.
+  /// cholesky; structured: the multigrid or, below `cg_max_condition`, diagonal-CG path where
+  /// the mesh allows it (else Cholesky); petsc: PetscVelocityBlock.
+  enum class Method { cholesky, structured, petsc };
+  /// `dirichlet[n]` != 0 marks prescribed velocity nodes; `tol`: relative residual of the
+  /// iterative solves.
   /// Throws FluidFailure if a factorisation fails (c_mass, c_visc must be >= 0 and not both 0;
   /// checked by the caller). Scenes build it by name: make_velocity_block_solver().
   VelocityBlockSolver(const FluidOperators& ops, const std::vector<char>& dirichlet, double c_mass,
-                      double c_visc, bool multigrid, double tol, double cg_max_condition = 0.0);
+                      double c_visc, Method method, double tol, double cg_max_condition = 0.0);
+  ~VelocityBlockSolver();
+  VelocityBlockSolver(const VelocityBlockSolver&) = delete;
+  VelocityBlockSolver& operator=(const VelocityBlockSolver&) = delete;
 
   int n_nodes() const { return static_cast<int>(to_interior_.size()); }
   int n_interior() const { return static_cast<int>(interior_.size()); }
@@ -69,10 +79,15 @@ class VelocityBlockSolver {
   Eigen::VectorXd restrict(const Eigen::VectorXd& full) const;
   void extend(const Eigen::VectorXd& interior, Eigen::VectorXd& full) const;
 
-  /// True if the structured iterative path is in use (false: Cholesky).
+  /// True if the structured iterative path is in use.
   bool uses_multigrid() const { return mg_ != nullptr; }
-  /// True if that path solves by CG with the diagonal (a well-conditioned block).
-  bool uses_diagonal_cg() const { return mg_ && mg_->diagonal_only(); }
+  /// True if PETSc solves the block (PetscVelocityBlock.hpp).
+  bool uses_petsc() const { return petsc_ != nullptr; }
+  /// True if the solves are iterative (structured or PETSc; false: Cholesky, exact).
+  bool iterative() const { return mg_ || petsc_; }
+  /// True if the structured or the PETSc path solves by CG with the diagonal (a
+  /// well-conditioned block).
+  bool uses_diagonal_cg() const;
   /// Relative tolerance of the multigrid solves.
   double tolerance() const { return tol_; }
 
@@ -91,7 +106,8 @@ class VelocityBlockSolver {
   /// Non-zeros of the Cholesky factor L (0 with multigrid; for the memory estimate and the
   /// benchmark).
   std::size_t factor_nonzeros() const;
-  /// Multigrid-CG iterations summed over all solves and both components so far (benchmark).
+  /// Iterations of the iterative solves (multigrid-CG or PETSc's CG) summed over all solves
+  /// and both components so far (benchmark).
   long long multigrid_iterations() const { return mg_iterations_[0] + mg_iterations_[1]; }
   std::size_t memory_bytes() const;
 
@@ -105,6 +121,7 @@ class VelocityBlockSolver {
   FluidOperators::Matrix a_full_;
   FluidOperators::Matrix a_id_;  // n_I x n_D coupling of interior rows to Dirichlet columns
   std::unique_ptr<VelocityMultigrid> mg_;
+  std::unique_ptr<PetscVelocityBlock> petsc_;
   mutable std::array<long long, 2> mg_iterations_{0, 0};
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
 };

@@ -370,7 +370,8 @@ FluidState run_box(const std::string& method, double eta, double dt, int n_steps
     s.stokes_step(n * dt);
     s.advection_step(n * dt);
   }
-  *used_multigrid = s.stokes_solver().velocity_block().uses_multigrid();
+  *used_multigrid = s.stokes_solver().velocity_block().uses_multigrid() ||
+                    s.stokes_solver().velocity_block().uses_petsc();
   if (used_cg) *used_cg = s.stokes_solver().velocity_block().uses_diagonal_cg();
   return s.state();
 }
@@ -410,6 +411,58 @@ TEST(VelocityBlock, MultigridMatchesCholeskyToSolverTolerance) {
         EXPECT_LT(dp, 1e-8);
       }
     }
+}
+
+TEST(VelocityBlock, PetscMatchesCholeskyToSolverTolerance) {
+  // The distributed backend (PetscVelocityBlock.hpp) on one process: CG with the diagonal for
+  // the mass-dominated block, with GAMG for the viscous one (dt eta / h^2 = 10), walled and
+  // doubly periodic: the same answer as the factored block to the solver tolerance.
+  for (const std::array<bool, 2> periodic :
+       {std::array<bool, 2>{false, false}, std::array<bool, 2>{true, true}})
+    for (const auto& [eta, dt] : {std::pair{0.01, 0.01}, std::pair{1.0, 0.01}}) {
+      bool chol = true;
+      bool petsc = false;
+      const FluidState a = run_box("cholesky", eta, dt, 4, &chol, periodic);
+      const FluidState b = run_box("petsc", eta, dt, 4, &petsc, periodic);
+      EXPECT_FALSE(chol);
+      EXPECT_TRUE(petsc);
+      const double u_scale = std::max(a.ux.cwiseAbs().maxCoeff(), a.uy.cwiseAbs().maxCoeff());
+      const double du =
+          std::max((a.ux - b.ux).cwiseAbs().maxCoeff(), (a.uy - b.uy).cwiseAbs().maxCoeff());
+      const double dp = (a.p - b.p).cwiseAbs().maxCoeff() / a.p.cwiseAbs().maxCoeff();
+      std::printf(
+          "periodic %d%d eta %.2f dt %.2f: petsc vs Cholesky max |du| / |u| %.2e, "
+          "|dp| / |p| %.2e\n",
+          periodic[0], periodic[1], eta, dt, du / u_scale, dp);
+      EXPECT_LT(du / u_scale, 1e-8);
+      EXPECT_LT(dp, 1e-8);
+    }
+}
+
+TEST(VelocityBlock, PetscPreconditionerFollowsTheConditionBound) {
+  // The diagonal for a mass-dominated block (as the structured path), GAMG for a viscous one.
+  const StructuredMesh v(1.0, 1.0, 1.0 / 32), p(1.0, 1.0, 1.0 / 16);
+  const FluidOperators ops(v, p);
+  std::vector<char> dirichlet(static_cast<std::size_t>(v.n_nodes()), 0);
+  for (int n = 0; n < v.n_nodes(); ++n) dirichlet[static_cast<std::size_t>(n)] = v.on_boundary(n);
+  using Method = VelocityBlockSolver::Method;
+  const VelocityBlockSolver mass(ops, dirichlet, 100.0, 0.005, Method::petsc, 1e-10, 6.0);
+  const VelocityBlockSolver visc(ops, dirichlet, 100.0, 1.0, Method::petsc, 1e-10, 6.0);
+  ASSERT_TRUE(mass.uses_petsc() && visc.uses_petsc());
+  EXPECT_FALSE(mass.uses_multigrid());
+  EXPECT_TRUE(mass.uses_diagonal_cg());
+  EXPECT_FALSE(visc.uses_diagonal_cg());
+  // A solve of each reproduces A x = b: the residual of the solution below the tolerance.
+  for (const VelocityBlockSolver* s : {&mass, &visc}) {
+    Eigen::VectorXd bx = Eigen::VectorXd::LinSpaced(s->n_interior(), -1.0, 2.0), by = -bx;
+    Eigen::VectorXd x, y;
+    s->solve_interior(bx, by, x, y, 1e-10);
+    Eigen::VectorXd full = Eigen::VectorXd::Zero(s->n_nodes());
+    s->extend(x, full);
+    const Eigen::VectorXd r = s->restrict(Eigen::VectorXd(s->full_matrix() * full)) - bx;
+    EXPECT_LT(r.norm(), 1e-9 * bx.norm());
+    EXPECT_GT(s->multigrid_iterations(), 0);
+  }
 }
 
 TEST(PressurePoisson, FastSolverIsExactOnClosedAndPeriodicBoxes) {
