@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "app/Progress.hpp"
+#include "core/Parallel.hpp"
 #include "coupler/Scene.hpp"
 #include "coupler/TimeLoop.hpp"
 #include "fluid/FluidSolver.hpp"
@@ -55,7 +56,6 @@ class RunOutputs final : public coupler::StepObserver {
     steps_ << "step,t,stokes_iterations,stokes_residual,rigidity_residual,rigidity_iterations,"
               "wall_seconds\n";
   }
-  const std::string& checkpoint() const { return checkpoint_; }
 
   void on_start(const coupler::Scene& scene) override { write_outputs(scene); }
   void on_step(const coupler::Scene& scene, double seconds) override {
@@ -120,10 +120,11 @@ class RunOutputs final : public coupler::StepObserver {
 };
 
 /// SIGINT / SIGTERM: the loop stops after the current step (interrupted system calls resume,
-/// so the outputs being written are not disturbed).
+/// so the outputs being written are not disturbed); all processes of the run together, after
+/// the step in which any of them saw the signal.
 class StopOnSignal final : public coupler::StepObserver {
  public:
-  bool stop_requested() override { return signals_.signal() != 0; }
+  bool stop_requested() override { return core::parallel::any_process(signals_.signal() != 0); }
   int signal() const { return signals_.signal(); }
 
  private:
@@ -142,35 +143,40 @@ int run_scene(const io::SceneConfig& config, const RunControl& control) {
   coupler::Scene scene(opts);
   if (control.restart) scene.set_state(control.restart->state);
   record.modules = scene.modules();
-  RunOutputs outputs(config, control.dir, scene);
+  // Several processes (core/Parallel.hpp) advance the same scene; the root writes and talks.
+  const bool root = core::parallel::is_root();
+  const bool quiet = control.quiet || !root;
+  std::unique_ptr<RunOutputs> outputs;
+  if (root) outputs = std::make_unique<RunOutputs>(config, control.dir, scene);
 
   const long first = scene.step_index();
-  Progress progress(n_steps - first, control.quiet);
+  Progress progress(n_steps - first, quiet);
   StopOnSignal stop;
   coupler::TimeLoop loop(scene, config.output.every);
-  loop.add_observer(outputs);
+  if (outputs) loop.add_observer(*outputs);
   loop.add_observer(stop);
   loop.add_observer(progress);
   const coupler::TimeLoopResult result = loop.run();
-  if (result.status != coupler::TimeLoopResult::Status::failed) outputs.finish(scene);
+  if (outputs && result.status != coupler::TimeLoopResult::Status::failed) outputs->finish(scene);
+  const std::string checkpoint = (fs::path(control.dir) / "checkpoint.h5").string();
 
   int code = 0;
   if (result.status == coupler::TimeLoopResult::Status::stopped) {
     record.status = "interrupted";
     record.message = "stopped by signal " + std::to_string(stop.signal()) + " after step " +
-                     std::to_string(scene.step_index()) + "; continue with --restart " +
-                     outputs.checkpoint();
-    std::cerr << "\ndlmfd: " << record.message << "\n";
+                     std::to_string(scene.step_index()) + "; continue with --restart " + checkpoint;
+    if (root) std::cerr << "\ndlmfd: " << record.message << "\n";
     code = 1;
   } else if (result.status == coupler::TimeLoopResult::Status::failed) {
     record.status = "failed";
     record.message = result.failure;
     code = 3;
-    std::cerr << "\nerror: numerical failure in step " << scene.step_index() + 1
-              << " (t = " << scene.time() << " s -> " << scene.time() + opts.time.dt
-              << " s): " << record.message << "\nOutputs up to t = " << scene.time()
-              << " s are kept in " << control.dir << "; checkpoint.h5 there holds the last good "
-              << "state (t = " << result.last_good->time << " s)\n";
+    if (root)
+      std::cerr << "\nerror: numerical failure in step " << scene.step_index() + 1
+                << " (t = " << scene.time() << " s -> " << scene.time() + opts.time.dt
+                << " s): " << record.message << "\nOutputs up to t = " << scene.time()
+                << " s are kept in " << control.dir << "; checkpoint.h5 there holds the last good "
+                << "state (t = " << result.last_good->time << " s)\n";
   }
 
   record.finished = utc_now();
@@ -179,9 +185,11 @@ int run_scene(const io::SceneConfig& config, const RunControl& control) {
   record.t_end = scene.time();
   for (const auto& [name, t] : scene.timers())
     if (t.calls > 0) record.seconds_per_substep[name] = t.seconds / t.calls;
-  for (const auto& [what, seconds] : outputs.seconds())
+  if (!root) return code;
+  for (const auto& [what, seconds] : outputs->seconds())
     record.statistics["output_seconds_" + what] = seconds;
-  record.statistics["checkpoints_written"] = static_cast<double>(outputs.checkpoints());
+  record.statistics["checkpoints_written"] = static_cast<double>(outputs->checkpoints());
+  record.statistics["processes"] = core::parallel::size();
   if (scene.has_fluid() && scene.has_particles()) {
     record.statistics["max_rigidity_residual"] = scene.max_rigidity_residual();
     record.statistics["rigidity_iterations"] = static_cast<double>(scene.rigidity_iterations());

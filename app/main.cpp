@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/RunDriver.hpp"
+#include "core/Parallel.hpp"
 #include "coupler/Scene.hpp"
 #include "coupler/TimeLoop.hpp"
 #include "io/ConfigError.hpp"
@@ -88,7 +89,9 @@ int cmd_check(const SceneArgs& a) {
 int cmd_run(const SceneArgs& a) {
   namespace fs = std::filesystem;
   const auto config = dlm::io::load_scene(a.scene, a.overrides);
-  for (const auto& w : config.warnings) std::cerr << "warning: " << w << "\n";
+  const bool root = dlm::core::parallel::is_root();
+  if (root)
+    for (const auto& w : config.warnings) std::cerr << "warning: " << w << "\n";
   std::string dir = !a.out.empty()               ? a.out
                     : !config.output.dir.empty() ? config.output.dir
                                                  : "runs/" + config.scene.name;
@@ -131,8 +134,10 @@ int cmd_run(const SceneArgs& a) {
     throw ConfigError("command line", dir,
                       "output folder holds a previous run; pass --force to overwrite it or --out "
                       "to choose another folder");
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create output folder " + dir + ": " + ec.message());
+  if (root) {  // the root process writes (core/Parallel.hpp)
+    fs::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("cannot create output folder " + dir + ": " + ec.message());
+  }
 
   return dlm::app::run_scene(config, control);
 }
@@ -244,10 +249,12 @@ int main(int argc, char** argv) {
     setenv("OMP_WAIT_POLICY", "passive", 1);
     execv("/proc/self/exe", argv);  // returns only on failure: then run with the default
   }
+  // Under mpirun every process runs the command (core/Parallel.hpp); the root writes.
+  dlm::core::parallel::initialize(&argc, &argv);
   try {
     return dlmfd(argc, argv);
-  } catch (const ConfigError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+  } catch (const ConfigError& e) {  // the same on every process: said once
+    if (dlm::core::parallel::is_root()) std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

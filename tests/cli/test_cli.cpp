@@ -14,6 +14,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "io/Checkpoint.hpp"
 #include "tests/cli/Shell.hpp"
@@ -745,6 +746,106 @@ Result run_and_signal(const fs::path& out, const char* signal) {
       "/fields.xdmf) -ge 3 ]; then break; fi; sleep 0.05; i=$((i+1)); done; kill -" + signal +
       " $pid; wait $pid; echo rc=$?'";
   return shell(cmd);
+}
+
+/// `dlmfd` under `mpirun -n n` (root allowed, more processes than cores allowed; one OpenMP
+/// thread per process).
+Result run_processes(int n, const std::string& args) {
+  return shell(
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 "
+      "mpirun -n " +
+      std::to_string(n) + " --oversubscribe " + DLMFD_BINARY + " " + args);
+}
+
+/// Largest difference of x, y, u, v over all rows of two particles.csv of the same run.
+double max_trajectory_difference(const fs::path& a, const fs::path& b) {
+  std::ifstream fa(a), fb(b);
+  std::string la, lb;
+  std::getline(fa, la);
+  std::getline(fb, lb);
+  double worst = 0.0;
+  int rows = 0;
+  while (std::getline(fa, la) && std::getline(fb, lb)) {
+    double ta, xa, ya, tha, ua, va, tb, xb, yb, thb, ub, vb;
+    int ia, ib;
+    EXPECT_EQ(
+        std::sscanf(la.c_str(), "%lf,%d,%lf,%lf,%lf,%lf,%lf", &ta, &ia, &xa, &ya, &tha, &ua, &va),
+        7);
+    EXPECT_EQ(
+        std::sscanf(lb.c_str(), "%lf,%d,%lf,%lf,%lf,%lf,%lf", &tb, &ib, &xb, &yb, &thb, &ub, &vb),
+        7);
+    EXPECT_EQ(ta, tb);
+    EXPECT_EQ(ia, ib);
+    for (const double d : {xa - xb, ya - yb, ua - ub, va - vb})
+      worst = std::max(worst, std::abs(d));
+    ++rows;
+  }
+  EXPECT_GT(rows, 0);
+  return worst;
+}
+
+TEST(Processes, TwoProcessesGiveTheOneProcessTrajectoriesToTheSolverTolerance) {
+  // Issue 18, first stage (core/Parallel.hpp, fluid/PetscVelocityBlock.hpp): the coarse DKT
+  // scene, 20 steps, with the velocity block solved by PETSc on one process and split over two
+  // under mpirun, against the default solver (Cholesky on this mesh). The bodies' positions and
+  // speeds agree to the solver tolerance (the fluid's is 1e-7, the inner solves' 1e-9):
+  // measured 2.1e-13 (2 processes against 1) and 1.7e-14 (PETSc against Cholesky); the bounds
+  // 1e-10 and 1e-8 were set after measuring, far above both and below the 5.6e-7 cm that the
+  // tolerance 1e-7 itself adds in drafting (docs/studies.md, dkt_solver_tol). Only the root
+  // writes: one run.json, which records two processes.
+  const std::string scene = kCoarseDkt + " --set time.end=0.2 --set fluid.velocity_solver=petsc";
+  const fs::path base = run_dir("proc_base"), one = run_dir("proc_one"), two = run_dir("proc_two");
+  ASSERT_EQ(run("run " + kCoarseDkt + " --set time.end=0.2 --out " + base.string()).code, 0);
+  const Result r1 = run("run " + scene + " --out " + one.string());
+  ASSERT_EQ(r1.code, 0) << r1.output;
+  const Result r2 = run_processes(2, "run " + scene + " --out " + two.string());
+  ASSERT_EQ(r2.code, 0) << r2.output;
+  const double d12 = max_trajectory_difference(one / "particles.csv", two / "particles.csv");
+  const double d01 = max_trajectory_difference(base / "particles.csv", one / "particles.csv");
+  std::printf("2 processes vs 1: %.2e; petsc vs default: %.2e (cm, cm/s)\n", d12, d01);
+  EXPECT_LT(d12, 1e-10);
+  EXPECT_LT(d01, 1e-8);
+  EXPECT_NE(slurp(two / "run.json").find("\"processes\": 2.0"), std::string::npos);
+  EXPECT_NE(slurp(one / "run.json").find("\"processes\": 1.0"), std::string::npos);
+  for (const auto& d : {base, one, two}) fs::remove_all(d);
+}
+
+TEST(Processes, ACheckpointOfTwoProcessesRestartsOnOneAndOnThree) {
+  // Every process holds the whole state and the root writes it: a checkpoint does not depend
+  // on the process count. Two processes to t = 0.1 s, then restarted on one and on three
+  // processes to 0.2 s: the same trajectories as a straight one-process run to the solver
+  // tolerance (measured 1.6e-13 and 1.7e-13; bound as in the test above).
+  const std::string scene = kCoarseDkt + " --set fluid.velocity_solver=petsc";
+  const fs::path full = run_dir("proc_full"), a = run_dir("proc_a"), b1 = run_dir("proc_b1"),
+                 b3 = run_dir("proc_b3");
+  ASSERT_EQ(run("run " + scene + " --set time.end=0.2 --out " + full.string()).code, 0);
+  const Result ra = run_processes(2, "run " + scene + " --set time.end=0.1 --out " + a.string());
+  ASSERT_EQ(ra.code, 0) << ra.output;
+  const std::string restart =
+      " --set time.end=0.2 --restart " + (a / "checkpoint.h5").string() + " --out ";
+  const Result r1 = run("run " + scene + restart + b1.string());
+  ASSERT_EQ(r1.code, 0) << r1.output;
+  const Result r3 = run_processes(3, "run " + scene + restart + b3.string());
+  ASSERT_EQ(r3.code, 0) << r3.output;
+  // The restarted runs write from t = 0.1 s on; compare their rows with the straight run's.
+  for (const fs::path& b : {b1, b3}) {
+    std::vector<std::string> straight, restarted;
+    for (const auto& [file, lines] : {std::pair{full / "particles.csv", &straight},
+                                      std::pair{b / "particles.csv", &restarted}}) {
+      std::ifstream in(file);
+      for (std::string line; std::getline(in, line);) lines->push_back(line);
+    }
+    ASSERT_GE(straight.size(), restarted.size());
+    std::ofstream tail(b / "straight_tail.csv");
+    tail << straight[0] << "\n";
+    for (std::size_t i = straight.size() - (restarted.size() - 1); i < straight.size(); ++i)
+      tail << straight[i] << "\n";
+    tail.close();
+    const double d = max_trajectory_difference(b / "straight_tail.csv", b / "particles.csv");
+    std::printf("restart in %s: %.2e\n", b.filename().c_str(), d);
+    EXPECT_LT(d, 1e-10);
+  }
+  for (const auto& d : {full, a, b1, b3}) fs::remove_all(d);
 }
 
 TEST(CrashSafety, SigkillLeavesReadableFieldsAndCheckpoint) {
