@@ -50,6 +50,7 @@ struct PetscVelocityBlock::Impl {
   VecScatter to_all = nullptr;
   PetscInt n = 0, row_begin = 0, row_end = 0;
   bool jacobi = false;
+  const char* preconditioner = "jacobi";
   ~Impl() {
     if (to_all) VecScatterDestroy(&to_all);
     if (x_all) VecDestroy(&x_all);
@@ -101,7 +102,14 @@ PetscVelocityBlock::PetscVelocityBlock(const Eigen::SparseMatrix<double, Eigen::
   PC pc = nullptr;
   check(KSPGetPC(m.ksp, &pc), "KSPGetPC");
   m.jacobi = jacobi;
-  check(PCSetType(pc, m.jacobi ? PCJACOBI : PCGAMG), "PCSetType");
+  if (m.jacobi) {
+    check(PCSetType(pc, PCJACOBI), "PCSetType");
+  } else if (PCSetType(pc, PCHYPRE) == 0) {  // BoomerAMG where PETSc has hypre (Debian's does)
+    m.preconditioner = "hypre";
+  } else {
+    check(PCSetType(pc, PCGAMG), "PCSetType");
+    m.preconditioner = "gamg";
+  }
   check(KSPSetOptionsPrefix(m.ksp, "dlmfd_velocity_"), "KSPSetOptionsPrefix");
   check(KSPSetFromOptions(m.ksp), "KSPSetFromOptions");
   check(KSPSetUp(m.ksp), "KSPSetUp");

@@ -4,8 +4,11 @@
 /// across the processes of the run (core/Parallel.hpp; issue 18, first stage): A_II as a
 /// distributed AIJ matrix, its rows split into contiguous blocks (PetscSplitOwnership), solved
 /// by CG to a relative residual ||b - A x|| <= tol ||b||, preconditioned by the diagonal for a
-/// mass-dominated block (the caller decides: VelocityBlockSolver.hpp) and else by PETSc's
-/// smoothed-aggregation algebraic multigrid GAMG (Adams, Brezina, Hu & Tuminaro 2003); the solution
+/// mass-dominated block (the caller decides: VelocityBlockSolver.hpp) and else by algebraic
+/// multigrid: hypre's BoomerAMG (Henson & Yang 2002) where PETSc was built with hypre (Debian's
+/// is), else PETSc's smoothed aggregation GAMG (Adams, Brezina, Hu & Tuminaro 2003). BoomerAMG
+/// was measured 1.6x faster than GAMG's defaults on the Stokes-settling block (3.9 against 11
+/// CG iterations per solve; docs/validation.md, several processes); the solution
 /// gathered to every process (VecScatterCreateToAll), each of which holds the whole fluid state:
 /// only this solve is distributed so far. The same operator on every process count, so the
 /// answers differ between counts only by the solver tolerance (the preconditioner's
@@ -36,8 +39,10 @@ class PetscVelocityBlock {
   /// Throws FluidFailure if CG does not converge in `max_iterations` or breaks down.
   int solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tol, int max_iterations) const;
 
-  /// True if the preconditioner is the diagonal (false: GAMG).
+  /// True if the preconditioner is the diagonal (false: algebraic multigrid).
   bool jacobi() const;
+  /// "jacobi", "hypre" or "gamg".
+  const char* preconditioner() const;
 
   /// This process's share of the matrix and of the preconditioner's operators, bytes (an
   /// estimate: the AIJ non-zeros of every level).

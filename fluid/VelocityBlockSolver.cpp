@@ -270,7 +270,7 @@ const VelocitySolverRegistry& velocity_solver_registry() {
              {[](const core::Parameters&, double, double) { return true; }}),
        entry("petsc",
              "PETSc CG, distributed over the processes of an mpirun: with the diagonal for a "
-             "well-conditioned block, else with algebraic multigrid (GAMG)",
+             "well-conditioned block, else with algebraic multigrid (hypre BoomerAMG)",
              {core::number("cg_max_condition", 6.0, 0.0, 1e12, "",
                            "a block whose condition bound is at most this is solved by CG "
                            "with the diagonal, not with multigrid (0: never)"),

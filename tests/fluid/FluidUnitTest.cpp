@@ -415,8 +415,8 @@ TEST(VelocityBlock, MultigridMatchesCholeskyToSolverTolerance) {
 
 TEST(VelocityBlock, PetscMatchesCholeskyToSolverTolerance) {
   // The distributed backend (PetscVelocityBlock.hpp) on one process: CG with the diagonal for
-  // the mass-dominated block, with GAMG for the viscous one (dt eta / h^2 = 10), walled and
-  // doubly periodic: the same answer as the factored block to the solver tolerance.
+  // the mass-dominated block, with algebraic multigrid (hypre) for the viscous one (dt eta / h^2 =
+  // 10), walled and doubly periodic: the same answer as the factored block to the solver tolerance.
   for (const std::array<bool, 2> periodic :
        {std::array<bool, 2>{false, false}, std::array<bool, 2>{true, true}})
     for (const auto& [eta, dt] : {std::pair{0.01, 0.01}, std::pair{1.0, 0.01}}) {
@@ -440,7 +440,8 @@ TEST(VelocityBlock, PetscMatchesCholeskyToSolverTolerance) {
 }
 
 TEST(VelocityBlock, PetscPreconditionerFollowsTheConditionBound) {
-  // The diagonal for a mass-dominated block (as the structured path), GAMG for a viscous one.
+  // The diagonal for a mass-dominated block (as the structured path), algebraic multigrid for a
+  // viscous one.
   const StructuredMesh v(1.0, 1.0, 1.0 / 32), p(1.0, 1.0, 1.0 / 16);
   const FluidOperators ops(v, p);
   std::vector<char> dirichlet(static_cast<std::size_t>(v.n_nodes()), 0);
