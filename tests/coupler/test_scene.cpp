@@ -377,3 +377,49 @@ TEST(Scene, PrescribedBodyFollowsItsModulatedVelocity) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Scene, AHeavyDiskRestingOnTheFloorHasNoVelocityWithImpulses) {
+  // Non-smooth contact (particles/NonsmoothContact.hpp), a disk of density 2 placed on the
+  // floor at the safety gap, at rest. The impulses the fluid step applies are those that make
+  // the end-of-step velocity U^n + dt a_known admissible (ParticleIntegrator, Scene::
+  // known_accelerations), so the body stays at rest: before, it kept the buoyancy impulse of
+  // every step, v = -(1 - rho_f / rho_s) |g| dt = -4.9 cm/s here, under a body that did not move
+  // (and rolled). Measured now 2.2e-8 cm/s and 2e-8 rad/s; bound 1e-6 of the impulse, set
+  // after measuring.
+  coupler::SceneOptions s;
+  s.time = {0.0, 0.2, 0.01};
+  fluid::FluidOptions f;
+  f.lx = 1.0;
+  f.ly = 1.0;
+  f.h = 1.0 / 32;
+  s.fluid = f;
+  particles::ParticleOptions p;
+  p.lx = 1.0;
+  p.ly = 1.0;
+  p.mesh_h = 1.0 / 24;
+  p.collision.name = "nonsmooth";
+  p.collision.parameters.set("safety_gap", f.h / 2);
+  particles::ParticleSpec b;
+  b.x = 0.5;
+  b.y = 0.1 + f.h / 2;
+  b.density = 2.0;
+  p.bodies = {b};
+  s.particles = p;
+  coupler::Scene scene(s);
+  const double impulse = 0.5 * 981.0 * 0.01;
+  double worst = 0.0, worst_omega = 0.0;
+  for (int n = 0; n < 20; ++n) {
+    scene.step();
+    worst = std::max(worst, scene.particles().velocities().col(0).norm());
+    worst_omega = std::max(worst_omega, std::abs(scene.particles().angular_velocities()[0]));
+  }
+  std::printf("resting disk: max |U| %.3e cm/s (buoyancy impulse %.3g), max |omega| %.3e rad/s\n",
+              worst, impulse, worst_omega);
+  EXPECT_LT(worst, 1e-6 * impulse);
+  EXPECT_LT(worst_omega, 1e-6 * impulse / 0.1);
+  EXPECT_NEAR(scene.particles().positions()(1, 0), b.y, 1e-3 * f.h);
+}
+
+}  // namespace
