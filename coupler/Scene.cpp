@@ -341,10 +341,9 @@ void Scene::move_particles() {
   // fluid, Eqs. 28 and 30).
   const Eigen::Matrix2Xd u_n = particles_->velocities();
   const Eigen::VectorXd omega_n = particles_->angular_velocities();
-  particles::StepInput in{
+  const particles::StepInput in{
       time_,   step_,   options_.time.dt, particles_->positions(), particles_->angles(), u_n,
       u_prev_, omega_n, omega_prev_};
-  if (impulse_model() != nullptr) in.known_acceleration = known_accelerations();
   const particles::StepResult r = integrator_->step(*particles_, *collision_forces_, in);
   particles_->positions() = r.x;
   particles_->angles() = r.theta;
@@ -354,27 +353,6 @@ void Scene::move_particles() {
   omega_prev2_ = omega_prev_;
   u_prev_ = u_n;
   omega_prev_ = omega_n;
-}
-
-Eigen::Matrix2Xd Scene::known_accelerations() const {
-  // The body's buoyant weight over its inertia in Eq. 30, (rho_s - rho_f) g / (rho_s + alpha
-  // rho_f) (alpha the virtual mass of a light body, else 0); along a periodic direction the
-  // pressure does not balance the fluid's forcing rho_f (g + f), which then acts too.
-  const int n = particles_->n_bodies();
-  const double rho_f = options_.fluid->density;
-  const auto& fo = *options_.fluid;
-  Eigen::Matrix2Xd a = Eigen::Matrix2Xd::Zero(2, n);
-  for (int k = 0; k < n; ++k) {
-    if (particles_->prescribed(k)) continue;
-    const double rho_s = particles_->densities()[k];
-    const double alpha = rho_s < rho_f ? options_.rigidity.virtual_mass : 0.0;
-    for (int c = 0; c < 2; ++c) {
-      double force = (rho_s - rho_f) * fo.gravity[c];
-      if (fo.periodic[c]) force += rho_f * (fo.gravity[c] + fo.body_force[c] + balancing_force_[c]);
-      a(c, k) = force / (rho_s + alpha * rho_f);
-    }
-  }
-  return a;
 }
 
 void Scene::stokes_step() {

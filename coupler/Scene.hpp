@@ -182,10 +182,6 @@ class Scene {
   /// Adds a uniform velocity to fluid and bodies (a change of frame) so that the mixture's
   /// momentum is the initial one (SceneOptions::balance_weight, doubly periodic).
   void hold_mixture_momentum();
-  /// Per body the acceleration Eq. 30 gives it from its buoyant weight (and, along a periodic
-  /// direction, the fluid's unbalanced forcing), cm/s^2: what the contact impulses must take
-  /// from a resting body (particles::StepInput::known_acceleration).
-  Eigen::Matrix2Xd known_accelerations() const;
   /// The collision model of the run if it acts by impulses (coupled or dry), else null.
   const particles::NonsmoothContact* impulse_model() const;
   /// Fluid + body kinetic energy and the bodies' buoyant potential, erg per cm of depth.

@@ -38,11 +38,6 @@
 ///      dV_c = V+ - V_free, and A_c = dV_c / dt, the constant acceleration giving the step's
 ///      velocity change (what Eq. 30 applies as rho_s A_c; the position formula of Eq. 27 does
 ///      not hold for an impulse).
-///      Coupled runs solve twice (ParticleIntegrator::advance_by_impulses): the solve above
-///      moves the bodies, and a second one, at X^{n+1} with V_end = U^n + dt a_known (a_known
-///      the acceleration Eq. 30 gives the body from its buoyant weight), gives the velocity
-///      change the fluid step applies, dV_c = V_end+ - V_end: a body resting on another or on a
-///      wall then ends the step at rest instead of keeping each step's buoyancy impulse.
 /// With s+ >= -(g - g_s)/dt the end-of-step gap of two disks (or a disk and a wall) is at least
 /// g_s: the distance of two points moving on straight lines is at least its projection on the
 /// start normal. Other shapes rotate within a step and may overlap by O(dt^2); beta removes it.

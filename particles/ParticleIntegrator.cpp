@@ -124,24 +124,10 @@ void ParticleIntegrator::advance_by_impulses(const ParticleSystem& system,
   out.theta = in.theta + dt * s.w;
   out.collision_velocity_change = s.v - v_free;
   out.collision_angular_velocity_change = s.w - w_free;
-  out.contact_sweeps = s.sweeps;
-  out.contacts_converged = s.converged;
-  if (in.known_acceleration.cols() == in.u.cols() && in.u.cols() > 0) {
-    // Coupled: the velocity change the fluid step applies is the one that makes the end-of-step
-    // velocity U^n + dt a_known admissible at X^{n+1}, so that a body resting on another or on
-    // a wall ends the step at rest. The change of the first solve (admissible positions) would
-    // leave a resting body the whole buoyancy impulse of each step, -a_known dt: a spurious
-    // velocity under a body that does not move, which the mesh turns into rolling (measured:
-    // a disk of density 10 resting on the floor at v = -1.69 cm/s, omega = -18 rad/s).
-    const Eigen::Matrix2Xd v_end = in.u + dt * in.known_acceleration;
-    const ImpulseSolve e = model.solve(system, out.x, out.theta, v_end, w_free, dt);
-    out.collision_velocity_change = e.v - v_end;
-    out.collision_angular_velocity_change = e.w - w_free;
-    out.contact_sweeps += e.sweeps;
-    out.contacts_converged = out.contacts_converged && e.converged;
-  }
   out.collision_acceleration = out.collision_velocity_change / dt;
   out.collision_angular_acceleration = out.collision_angular_velocity_change / dt;
+  out.contact_sweeps = s.sweeps;
+  out.contacts_converged = s.converged;
 }
 
 ContactDiagnostics contact_diagnostics(const ParticleSystem& system, const Eigen::Matrix2Xd& x,

@@ -52,9 +52,6 @@ struct StepInput {
   const Eigen::VectorXd& omega;                     ///< omega^n, rad/s
   const Eigen::VectorXd& omega_prev;                ///< omega^{n-1}, rad/s
   Eigen::Vector2d external_acceleration{0.0, 0.0};  ///< a_ext, cm/s^2 (0 coupled, g dry)
-  /// Coupled runs with impulses (NonsmoothContact.hpp): per body the acceleration the rest of
-  /// the step gives it from known forces (the fluid step's buoyant weight), cm/s^2; empty: none.
-  Eigen::Matrix2Xd known_acceleration{};
 };
 
 struct StepResult {
