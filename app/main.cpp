@@ -258,6 +258,8 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
+    // Possibly this process alone (the root's output): end the others, which would wait.
+    dlm::core::parallel::abort_others(1);
     return 1;
   }
 }

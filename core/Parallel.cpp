@@ -70,4 +70,8 @@ bool any_process(bool flag) {
   return any != 0;
 }
 
+void abort_others(int code) {
+  if (size() > 1) MPI_Abort(MPI_COMM_WORLD, code);
+}
+
 }  // namespace dlm::core::parallel

@@ -27,6 +27,10 @@ inline bool is_root() {
 }
 /// True on every process if `flag` is true on any (a collective call with several processes).
 bool any_process(bool flag);
+/// Ends every process of the run with exit code `code` (MPI_Abort) when there are several, so
+/// that a failure on one process (an I/O error on the root) cannot leave the others waiting in a
+/// collective call; returns (doing nothing) for a single process.
+void abort_others(int code);
 /// True if an MPI launcher started this process (its environment says so).
 bool launched_by_mpi();
 
