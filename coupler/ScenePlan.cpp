@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "fluid/Rheology.hpp"
+#include "fluid/VelocityBlockSolver.hpp"
 #include "particles/CollisionModel.hpp"
 #include "particles/CvodeIntegrator.hpp"
 #include "particles/MakeShape.hpp"
@@ -97,6 +98,9 @@ std::vector<std::string> plan_scene(const SceneOptions& o) {
                                   "u^{n-1} kept: 2 more values per node)")
                     : "time scheme splitting (the seed's first-order sub-steps, alpha = " +
                           fmt(f.alpha) + ", beta = " + fmt(f.beta) + ")");
+    if (f.velocity_solver.name != "auto")  // the default says nothing
+      m.push_back("velocity blocks: " + f.velocity_solver.name + " (" +
+                  fluid::velocity_solver_registry().at(f.velocity_solver.name).description + ")");
     if (f.periodic[0] || f.periodic[1])
       m.push_back(std::string("periodic: ") +
                   (f.periodic[0] && f.periodic[1] ? "x and y"
