@@ -25,8 +25,7 @@ void start(int* argc, char*** argv) {
   std::atexit(finalize_at_exit);
 }
 
-}  // namespace
-
+/// True if an MPI launcher started this process (its environment says so).
 bool launched_by_mpi() {
   // Open MPI's mpirun, and PMI/PMIx launchers (MPICH's Hydra, Slurm's srun).
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "PMI_RANK"})
@@ -34,19 +33,22 @@ bool launched_by_mpi() {
   return false;
 }
 
+/// True once MPI runs (and until it is finalised).
+bool mpi_running() {
+  int running = 0, finalized = 0;
+  MPI_Initialized(&running);
+  MPI_Finalized(&finalized);
+  return running && !finalized;
+}
+
+}  // namespace
+
 void initialize(int* argc, char*** argv) {
   if (launched_by_mpi()) start(argc, argv);
 }
 
 void ensure_mpi() {
   start(nullptr, nullptr);
-}
-
-bool mpi_running() {
-  int running = 0, finalized = 0;
-  MPI_Initialized(&running);
-  MPI_Finalized(&finalized);
-  return running && !finalized;
 }
 
 int rank() {

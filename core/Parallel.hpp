@@ -17,8 +17,6 @@ namespace dlm::core::parallel {
 void initialize(int* argc, char*** argv);
 /// Starts MPI now if it is not running (a single process: a singleton group of one).
 void ensure_mpi();
-/// True once MPI runs.
-bool mpi_running();
 /// This process's rank and the number of processes (0 and 1 without MPI).
 int rank();
 int size();
@@ -31,7 +29,5 @@ bool any_process(bool flag);
 /// that a failure on one process (an I/O error on the root) cannot leave the others waiting in a
 /// collective call; returns (doing nothing) for a single process.
 void abort_others(int code);
-/// True if an MPI launcher started this process (its environment says so).
-bool launched_by_mpi();
 
 }  // namespace dlm::core::parallel

@@ -50,7 +50,6 @@ struct PetscVelocityBlock::Impl {
   VecScatter to_all = nullptr;
   PetscInt n = 0, row_begin = 0, row_end = 0;
   bool jacobi = false;
-  const char* preconditioner = "jacobi";
   ~Impl() {
     if (to_all) VecScatterDestroy(&to_all);
     if (x_all) VecDestroy(&x_all);
@@ -104,11 +103,8 @@ PetscVelocityBlock::PetscVelocityBlock(const Eigen::SparseMatrix<double, Eigen::
   m.jacobi = jacobi;
   if (m.jacobi) {
     check(PCSetType(pc, PCJACOBI), "PCSetType");
-  } else if (PCSetType(pc, PCHYPRE) == 0) {  // BoomerAMG where PETSc has hypre (Debian's does)
-    m.preconditioner = "hypre";
-  } else {
+  } else if (PCSetType(pc, PCHYPRE) != 0) {  // BoomerAMG where PETSc has hypre (Debian's does)
     check(PCSetType(pc, PCGAMG), "PCSetType");
-    m.preconditioner = "gamg";
   }
   check(KSPSetOptionsPrefix(m.ksp, "dlmfd_velocity_"), "KSPSetOptionsPrefix");
   check(KSPSetFromOptions(m.ksp), "KSPSetFromOptions");

@@ -41,8 +41,6 @@ class PetscVelocityBlock {
 
   /// True if the preconditioner is the diagonal (false: algebraic multigrid).
   bool jacobi() const;
-  /// "jacobi", "hypre" or "gamg".
-  const char* preconditioner() const;
 
   /// This process's share of the matrix and of the preconditioner's operators, bytes (an
   /// estimate: the AIJ non-zeros of every level).

@@ -61,34 +61,29 @@ VelocityBlockSolver::VelocityBlockSolver(const FluidOperators& ops,
   }
   if (method == Method::structured)
     mg_ = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc, cg_max_condition);
-  if (mg_) return;                // no factor needed
-  if (method == Method::petsc) {  // the whole (symmetric) A_II, on every process
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(static_cast<std::size_t>(a_full_.nonZeros()));
-    for (int r = 0; r < a_full_.outerSize(); ++r) {
-      if (to_interior_[r] < 0) continue;
-      for (FluidOperators::Matrix::InnerIterator it(a_full_, r); it; ++it)
-        if (to_interior_[it.col()] >= 0)
-          t.emplace_back(to_interior_[r], to_interior_[it.col()], it.value());
-    }
-    Eigen::SparseMatrix<double, Eigen::RowMajor> a_ii(n_interior(), n_interior());
-    a_ii.setFromTriplets(t.begin(), t.end());
-    // The diagonal preconditions a well-conditioned block best, as on the structured path:
-    // its condition bound from the stencil's symbol where the mesh has one (no hierarchy is
-    // built for the probe), else GAMG.
-    const auto probe = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc, 1e300);
-    const bool jacobi = probe && cg_max_condition > 0.0 && probe->condition() <= cg_max_condition;
-    petsc_ = std::make_unique<PetscVelocityBlock>(a_ii, jacobi);
-    return;
-  }
+  if (mg_) return;  // no factor needed
+  // A_II: its lower triangle for the Cholesky factor, all of it (on every process) for PETSc.
+  const bool lower_only = method != Method::petsc;
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<std::size_t>(a_full_.nonZeros()));
   for (int r = 0; r < a_full_.outerSize(); ++r) {
     if (to_interior_[r] < 0) continue;
     for (FluidOperators::Matrix::InnerIterator it(a_full_, r); it; ++it) {
       const int c = to_interior_[it.col()];
-      if (c >= 0 && c <= to_interior_[r]) t.emplace_back(to_interior_[r], c, it.value());
+      if (c >= 0 && (!lower_only || c <= to_interior_[r]))
+        t.emplace_back(to_interior_[r], c, it.value());
     }
+  }
+  if (method == Method::petsc) {
+    Eigen::SparseMatrix<double, Eigen::RowMajor> a_ii(n_interior(), n_interior());
+    a_ii.setFromTriplets(t.begin(), t.end());
+    // The diagonal preconditions a well-conditioned block best, as on the structured path:
+    // its condition bound from the stencil's symbol where the mesh has one (no hierarchy is
+    // built for the probe), else algebraic multigrid.
+    const auto probe = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc, 1e300);
+    const bool jacobi = probe && cg_max_condition > 0.0 && probe->condition() <= cg_max_condition;
+    petsc_ = std::make_unique<PetscVelocityBlock>(a_ii, jacobi);
+    return;
   }
   Eigen::SparseMatrix<double> a_ii(n_interior(), n_interior());
   a_ii.setFromTriplets(t.begin(), t.end());
