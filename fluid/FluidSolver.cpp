@@ -70,7 +70,7 @@ FluidSolver::FluidSolver(const FluidOptions& options, double dt)
   check_wall_flux();
   // Pressure nodes on an outflow side (the velocity node at the same point is a free boundary
   // node): p = 0 there in the Stokes preconditioner (StokesSolver.hpp).
-  std::vector<char> pressure_outflow;
+  std::vector<char>& pressure_outflow = pressure_outflow_;
   if (walls_.has_outflow()) {
     pressure_outflow.assign(static_cast<std::size_t>(pressure_mesh_.n_nodes()), 0);
     for (int q = 0; q < pressure_mesh_.n_nodes(); ++q) {
@@ -86,11 +86,12 @@ FluidSolver::FluidSolver(const FluidOptions& options, double dt)
   bdf2_ = options_.time_scheme == "bdf2";
   const double c_mass = options_.density / dt_;
   // bdf2 starts with rho/dt too (its backward Euler first step; stokes_step switches).
-  stokes_ = std::make_unique<StokesSolver>(*ops_, dirichlet_, c_mass, options_.alpha * eta,
+  mask_ = dirichlet_;
+  stokes_ = std::make_unique<StokesSolver>(*ops_, mask_, c_mass, options_.alpha * eta,
                                            options_.solver_tol, options_.max_iterations,
                                            options_.velocity_solver, pressure_outflow);
   if (options_.beta > 0.0 && options_.beta != options_.alpha) {
-    beta_block_ = make_velocity_block_solver(options_.velocity_solver, *ops_, dirichlet_, c_mass,
+    beta_block_ = make_velocity_block_solver(options_.velocity_solver, *ops_, mask_, c_mass,
                                              options_.beta * eta, options_.solver_tol);
   }
   ux_ = wall_x_;
@@ -145,6 +146,56 @@ void FluidSolver::impose_walls() {
   }
 }
 
+void FluidSolver::impose_held() {
+  for (std::size_t k = 0; k < held_.size(); ++k) {
+    ux_[held_[k]] = held_x_[static_cast<Eigen::Index>(k)];
+    uy_[held_[k]] = held_y_[static_cast<Eigen::Index>(k)];
+  }
+}
+
+void FluidSolver::set_held_velocity(std::vector<int> nodes, Eigen::VectorXd ux,
+                                    Eigen::VectorXd uy) {
+  const auto n = static_cast<std::size_t>(mesh_.n_nodes());
+  if (ux.size() != static_cast<Eigen::Index>(nodes.size()) || uy.size() != ux.size())
+    throw std::invalid_argument("FluidSolver::set_held_velocity: " + std::to_string(nodes.size()) +
+                                " nodes with " + std::to_string(ux.size()) + " and " +
+                                std::to_string(uy.size()) + " values");
+  std::vector<char> mask = dirichlet_;
+  for (int node : nodes) {
+    if (node < 0 || static_cast<std::size_t>(node) >= n || mask[static_cast<std::size_t>(node)])
+      throw std::invalid_argument("FluidSolver::set_held_velocity: node " + std::to_string(node) +
+                                  " is out of range, a wall node or given twice");
+    mask[static_cast<std::size_t>(node)] = 1;
+  }
+  if (mask != mask_) {
+    mask_.swap(mask);
+    rebuild_ = true;
+  }
+  held_ = std::move(nodes);
+  held_x_ = std::move(ux);
+  held_y_ = std::move(uy);
+}
+
+void FluidSolver::rebuild_velocity_blocks() {
+  // The old blocks go first, so that the peak memory stays that of one set.
+  const double c_mass = stokes_->velocity_block().c_mass();
+  const double eta = rheology_->implicit_viscosity();
+  const bool beta = beta_block_ != nullptr;
+  stokes_.reset();
+  beta_block_.reset();
+  std::vector<char> held(mask_.size(), 0);
+  for (int node : held_) held[static_cast<std::size_t>(node)] = 1;
+  stokes_ = std::make_unique<StokesSolver>(*ops_, mask_, c_mass, options_.alpha * eta,
+                                           options_.solver_tol, options_.max_iterations,
+                                           options_.velocity_solver, pressure_outflow_, held);
+  if (beta)
+    beta_block_ =
+        make_velocity_block_solver(options_.velocity_solver, *ops_, mask_, options_.density / dt_,
+                                   options_.beta * eta, options_.solver_tol);
+  rebuild_ = false;
+  ++stats_.velocity_block_builds;
+}
+
 RheologyContext FluidSolver::context(double t) const {
   return RheologyContext{mesh_, pressure_mesh_, *ops_, ux_, uy_, dt_, t};
 }
@@ -178,6 +229,15 @@ void FluidSolver::check_fields(const char* where, double t) const {
 void FluidSolver::stokes_step(double t_next) {
   const auto t0 = std::chrono::steady_clock::now();
   update_wall_data(t_next);
+  if (rebuild_) rebuild_velocity_blocks();
+  if (!held_.empty()) {
+    bc_x_ = wall_x_;
+    bc_y_ = wall_y_;
+    for (std::size_t k = 0; k < held_.size(); ++k) {
+      bc_x_[held_[k]] = held_x_[static_cast<Eigen::Index>(k)];
+      bc_y_[held_[k]] = held_y_[static_cast<Eigen::Index>(k)];
+    }
+  }
   const double rho = options_.density;
   // Eq. 28 right-hand side: (rho/dt) M u^n + rho M g (+ rho M f) (+ explicit extra stress);
   // bdf2: (rho/dt) M u~ with u~ = (4 u^n o X1 - u^{n-1} o X2) / 2 (FluidSolver.hpp).
@@ -215,7 +275,21 @@ void FluidSolver::stokes_step(double t_next) {
     fy += share * load_y_;
   }
   // u^n -> u^{n+1/3}, p^n (warm start) -> p^{n+1/3}.
-  const auto r = stokes_->solve(fx, fy, wall_x_, wall_y_, ux_, uy_, p_);
+  const auto r = stokes_->solve(fx, fy, boundary_x(), boundary_y(), ux_, uy_, p_);
+  if (held_.empty()) {
+    held_fx_.resize(0);
+    held_fy_.resize(0);
+  } else {  // what holding took: the residual A u - B^T p - f of the held rows
+    const auto& a = stokes_->velocity_block().full_matrix();
+    const Eigen::VectorXd rx = a * ux_ - ops_->divergence_x().transpose() * p_ - fx;
+    const Eigen::VectorXd ry = a * uy_ - ops_->divergence_y().transpose() * p_ - fy;
+    held_fx_.setZero(mesh_.n_nodes());
+    held_fy_.setZero(mesh_.n_nodes());
+    for (int node : held_) {
+      held_fx_[node] = rx[node];
+      held_fy_[node] = ry[node];
+    }
+  }
   stats_.stokes_iterations = r.iterations;
   stats_.stokes_residual = r.residual;
   check_fields(bdf2_ ? "stokes_step (bdf2)" : "stokes_step (Eq. 28)", t_next);
@@ -259,11 +333,29 @@ void FluidSolver::advect_velocity() {
     const VelocityBlockSolver& block = beta_block_ ? *beta_block_ : stokes_->velocity_block();
     ux_.swap(tx);  // u~: the initial guess of a multigrid solve (mass-dominated: close)
     uy_.swap(ty);
-    block.solve_full(fx, fy, wall_x_, wall_y_, ux_, uy_);
+    block.solve_full(fx, fy, boundary_x(), boundary_y(), ux_, uy_);
+    if (!held_.empty()) {
+      const auto& a = block.full_matrix();
+      const Eigen::VectorXd rx = a * ux_ - fx;
+      const Eigen::VectorXd ry = a * uy_ - fy;
+      for (int node : held_) {
+        held_fx_[node] += rx[node];
+        held_fy_[node] += ry[node];
+      }
+    }
   } else {
     ux_ = tx;
     uy_ = ty;
     impose_walls();
+    // Setting a held node again gives the fluid the momentum rho m_i (u_held - u~) in dt.
+    const double c = options_.density / dt_;
+    const Eigen::VectorXd& m = ops_->lumped_mass();
+    for (std::size_t k = 0; k < held_.size(); ++k) {
+      const int node = held_[k];
+      held_fx_[node] += c * m[node] * (held_x_[static_cast<Eigen::Index>(k)] - ux_[node]);
+      held_fy_[node] += c * m[node] * (held_y_[static_cast<Eigen::Index>(k)] - uy_[node]);
+    }
+    impose_held();
   }
 }
 

@@ -121,6 +121,21 @@ class FluidSolver {
   /// none. Used by the coupler for the lagged multiplier force of the consistent rigidity
   /// coupling (coupler/Scene.hpp). Throws std::invalid_argument for a size mismatch.
   void set_nodal_load(Eigen::VectorXd fx, Eigen::VectorXd fy);
+  /// Velocity nodes held at given values through the next step, like wall nodes: Dirichlet
+  /// rows of Eqs. 28-29, and the values set again after the transport of Eq. 29. The coupler
+  /// holds the fluid nodes inside bodies of prescribed motion at the body's rigid velocity, so
+  /// that the viscous sub-steps see the body and do not carry fluid through it (issue 16: a
+  /// driven disk's torque was dt-dependent where nu dt / h^2 is large). ux, uy: the values at
+  /// `nodes`, in the same order; empty vectors: none. Where the set of nodes changes, the next
+  /// stokes_step builds the velocity blocks (and factors them) again. Throws
+  /// std::invalid_argument for a wall node, a node out of range or repeated, or a size mismatch.
+  void set_held_velocity(std::vector<int> nodes, Eigen::VectorXd ux, Eigen::VectorXd uy);
+  /// The force (dyn/cm) each held node exerted on the fluid over the last step, the momentum
+  /// its constraint supplied divided by dt: the residual of its rows of Eqs. 28-29, A u - B^T p
+  /// - f (Stokes sub-step) plus the viscous solve's or the transport's share of Eq. 29; zero at
+  /// the other nodes, empty without held nodes.
+  const Eigen::VectorXd& held_force_x() const { return held_fx_; }
+  const Eigen::VectorXd& held_force_y() const { return held_fy_; }
   /// Optional time-dependent wall data u_Gamma(x, y, t) (Eq. 4), replacing options.walls from
   /// the next sub-step on: each sub-step evaluates it at its t_next (empty function = the
   /// constant options.walls). Used for unsteady exact solutions (start-up Poiseuille flow).
@@ -166,6 +181,13 @@ class FluidSolver {
   /// Eq. 29's velocity part: transport, then the beta share of the viscosity.
   void advect_velocity();
   void impose_walls();
+  /// Sets the held nodes to their values (after impose_walls).
+  void impose_held();
+  /// The Dirichlet data of the velocity solves: the wall data, with the held values if any.
+  const Eigen::VectorXd& boundary_x() const { return held_.empty() ? wall_x_ : bc_x_; }
+  const Eigen::VectorXd& boundary_y() const { return held_.empty() ? wall_y_ : bc_y_; }
+  /// Builds the Stokes solver and the beta block again on mask_ (the held set changed).
+  void rebuild_velocity_blocks();
   void update_wall_data(double t);
   void check_wall_flux() const;
   void check_fields(const char* where, double t) const;
@@ -178,7 +200,17 @@ class FluidSolver {
   std::unique_ptr<FluidOperators> ops_;
   std::unique_ptr<Rheology> rheology_;
   WallConditions walls_;
-  std::vector<char> dirichlet_;
+  std::vector<char> dirichlet_;  // the wall nodes (dirichlet_mask())
+  std::vector<char> mask_;       // the velocity solves' Dirichlet nodes: walls and held nodes
+  std::vector<char> pressure_outflow_;  // StokesSolver's pressure_outflow
+  std::vector<int> held_;               // set_held_velocity
+  Eigen::VectorXd held_x_;
+  Eigen::VectorXd held_y_;
+  bool rebuild_ = false;  // mask_ changed: rebuild the velocity blocks before the next solve
+  Eigen::VectorXd bc_x_;  // wall data with the held values (boundary_x())
+  Eigen::VectorXd bc_y_;
+  Eigen::VectorXd held_fx_;  // held_force_x()
+  Eigen::VectorXd held_fy_;
   Eigen::VectorXd wall_x_;  // Dirichlet data (0 at interior nodes)
   Eigen::VectorXd wall_y_;
   std::unique_ptr<StokesSolver> stokes_;

@@ -26,7 +26,7 @@ void StokesSolver::gauge(Eigen::VectorXd& v) const {
 StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& dirichlet,
                            double c_mass, double c_visc, double tol, int max_iterations,
                            const core::ModelChoice& velocity_solver,
-                           const std::vector<char>& pressure_outflow)
+                           const std::vector<char>& pressure_outflow, const std::vector<char>& held)
     : ops_(ops),
       dirichlet_(dirichlet),
       velocity_solver_(velocity_solver),
@@ -78,6 +78,19 @@ StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& d
   b0y_ = restrict_columns(ops.divergence_y());
   b0xt_ = b0x_.transpose();
   b0yt_ = b0y_.transpose();
+  if (std::find(held.begin(), held.end(), 1) != held.end()) {
+    Eigen::VectorXd all = Eigen::VectorXd::Zero(ops.divergence_x().rows());
+    fluid_share_ = all;
+    for (const auto* b : {&ops.divergence_x(), &ops.divergence_y()})
+      for (int r = 0; r < b->outerSize(); ++r)
+        for (FluidOperators::Matrix::InnerIterator it(*b, r); it; ++it) {
+          all[it.row()] += it.value() * it.value();
+          if (!held[static_cast<std::size_t>(it.col())])
+            fluid_share_[it.row()] += it.value() * it.value();
+        }
+    for (Eigen::Index q = 0; q < all.size(); ++q)
+      fluid_share_[q] = all[q] > 0.0 ? fluid_share_[q] / all[q] : 1.0;
+  }
 }
 
 void StokesSolver::set_mass_coefficient(double c_mass) {
@@ -93,6 +106,22 @@ void StokesSolver::set_mass_coefficient(double c_mass) {
 void StokesSolver::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
   Eigen::VectorXd rr = r;
   gauge(rr);
+  if (fluid_share_.size()) {  // held nodes (above): w_q M_p, zero where w_q = 0
+    for (Eigen::Index q = 0; q < rr.size(); ++q)
+      if (fluid_share_[q] == 0.0) rr[q] = 0.0;
+    z = c_visc_ * rr.cwiseQuotient(ops_.pressure_lumped_mass().cwiseProduct(fluid_share_));
+    for (Eigen::Index q = 0; q < rr.size(); ++q)
+      if (fluid_share_[q] == 0.0) z[q] = 0.0;
+    if (c_mass_ > 0.0) {
+      Eigen::VectorXd y;
+      poisson_.solve(rr, y);
+      for (Eigen::Index q = 0; q < rr.size(); ++q)
+        if (fluid_share_[q] == 0.0) y[q] = 0.0;
+      z += c_mass_ * y;
+    }
+    gauge(z);
+    return;
+  }
   // Cahouet & Chabard 1988: z = c_mass K_p^{-1} r + c_visc M_p^{-1} r.
   z = c_visc_ * rr.cwiseQuotient(ops_.pressure_lumped_mass());
   if (c_mass_ > 0.0) {

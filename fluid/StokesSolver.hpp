@@ -21,6 +21,17 @@
 /// pressure passed in (warm start from the previous step), with u_0 = A^{-1}(b + B0^T p_0) in one
 /// solve, and stops when ||r||_P <= tol ||r_0||_P, r_0 the residual of the zero pressure
 /// (scale-free; with multigrid that reference needs only 1e-3 accuracy and is computed so).
+///
+/// Held nodes (`held`, a subset of the Dirichlet nodes inside the domain: the fluid inside a
+/// body of prescribed motion, FluidSolver::set_held_velocity) are a hole in the fluid. The
+/// pressure nodes whose divergence rows see only held nodes are then in the kernel of S, and
+/// next to the hole a pressure node's Schur row sees only the fluid part of its support. The
+/// preconditioner follows: its lumped mass M_p is weighted by the fluid share w_q of row q of
+/// B (sum of B_qj^2 over the velocity nodes j not held, over the sum over all j: the share of
+/// the diagonal of B diag(A)^-1 B^T on a uniform mesh), and both of its terms are zero where
+/// w_q = 0. Measured round a held disk in the viscous regime (nu dt / h^2 = 41): 20 Uzawa
+/// iterations, against 17 for the same box with a free body and 82 with the plain
+/// preconditioner (29 with |B_qj| shares).
 
 #include <memory>
 #include <string>
@@ -52,7 +63,7 @@ class StokesSolver {
   StokesSolver(const FluidOperators& ops, const std::vector<char>& dirichlet, double c_mass,
                double c_visc, double tol, int max_iterations,
                const core::ModelChoice& velocity_solver = {"auto", {}},
-               const std::vector<char>& pressure_outflow = {});
+               const std::vector<char>& pressure_outflow = {}, const std::vector<char>& held = {});
 
   /// Solves the problem above. fx, fy: load vectors (int f . phi_i, all nodes; Dirichlet rows
   /// ignored); udx, udy: full vectors read at Dirichlet nodes only; p: initial guess in, zero-mean
@@ -97,6 +108,7 @@ class StokesSolver {
   FluidOperators::Matrix b0yt_;
   PressurePoissonSolver poisson_;  // K_p^{-1} of the preconditioner
   bool open_ = false;              // an outflow side: p has no kernel, no zero mean
+  Eigen::VectorXd fluid_share_;    // w_q with held nodes (empty: none)
   /// Removes the constants in a closed box (the kernel of B0^T); nothing in an open one.
   void gauge(Eigen::VectorXd& v) const;
 };

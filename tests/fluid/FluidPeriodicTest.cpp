@@ -414,5 +414,70 @@ TEST(PeriodicBox, StokesSubStepConservesMomentum) {
   EXPECT_LT(drift_stokes, 1e-12);
 }
 
+TEST(PeriodicBox, HeldNodesKeepTheirValuesAndTheirForceIsTheMomentumTheyGive) {
+  // The fluid nodes inside a disk (r = 0.2) held at a rigid motion (1, 0) cm/s + 2 rad/s
+  // (FluidSolver::set_held_velocity: how the coupler holds a body of prescribed motion), in
+  // the doubly periodic box of the test above, viscous regime (nu dt / h^2 = 10). Without
+  // walls the only force on the fluid is the held nodes', so the Stokes sub-step's momentum
+  // change is their force times dt to round-off. The hole-aware preconditioner
+  // (StokesSolver.hpp) keeps the Uzawa iterations near those of the box without the hole.
+  FluidOptions o = torus(32, 1.0);
+  o.alpha = 1.0;
+  o.beta = 0.0;
+  FluidSolver plain(o, 0.01);
+  FluidSolver s(o, 0.01);
+  for (FluidSolver* f : {&plain, &s})  // a shear wave
+    f->set_initial_velocity([](double x, double y) -> std::array<double, 2> {
+      return {0.3 * std::sin(2 * pi * y), 0.2 * std::sin(2 * pi * x)};
+    });
+  const auto& mesh = s.mesh();
+  std::vector<int> nodes;
+  std::vector<double> vx, vy;
+  for (int n = 0; n < mesh.n_nodes(); ++n) {
+    const auto xy = mesh.node_coordinates(n);
+    const double rx = xy[0] - 0.5, ry = xy[1] - 0.5;
+    if (std::hypot(rx, ry) >= 0.2) continue;
+    nodes.push_back(n);
+    vx.push_back(1.0 - 2.0 * ry);
+    vy.push_back(2.0 * rx);
+  }
+  const Eigen::VectorXd hx = Eigen::Map<Eigen::VectorXd>(vx.data(), vx.size());
+  const Eigen::VectorXd hy = Eigen::Map<Eigen::VectorXd>(vy.data(), vy.size());
+  EXPECT_THROW(
+      s.set_held_velocity({nodes[0], nodes[0]}, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)),
+      std::invalid_argument);
+  EXPECT_EQ(s.held_force_x().size(), 0);
+  const auto& m = s.operators().lumped_mass();
+  double held_error = 0.0, balance = 0.0, scale = 0.0;
+  int iterations = 0, plain_iterations = 0;
+  for (int k = 1; k <= 3; ++k) {
+    s.set_held_velocity(nodes, hx, hy);
+    const double bx = m.dot(s.velocity_x()), by = m.dot(s.velocity_y());
+    s.stokes_step(k * 0.01);
+    plain.stokes_step(k * 0.01);
+    iterations = std::max(iterations, s.statistics().stokes_iterations);
+    plain_iterations = std::max(plain_iterations, plain.statistics().stokes_iterations);
+    const double fx = s.held_force_x().sum(), fy = s.held_force_y().sum();
+    balance = std::max({balance, std::abs((m.dot(s.velocity_x()) - bx) / 0.01 - fx),
+                        std::abs((m.dot(s.velocity_y()) - by) / 0.01 - fy)});
+    scale = std::max({scale, std::abs(fx), std::abs(fy)});
+    s.advection_step(k * 0.01);
+    plain.advection_step(k * 0.01);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      held_error = std::max({held_error, std::abs(s.velocity_x()[nodes[i]] - vx[i]),
+                             std::abs(s.velocity_y()[nodes[i]] - vy[i])});
+  }
+  std::printf(
+      "held disk: |u - held| %.1e, momentum balance %.2e of %.3e dyn/cm; Uzawa "
+      "iterations %d (box without the hole %d); velocity blocks built again %lld time(s)\n",
+      held_error, balance, scale, iterations, plain_iterations,
+      s.statistics().velocity_block_builds);
+  EXPECT_EQ(held_error, 0.0);
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(balance, 1e-10 * scale);
+  EXPECT_LE(iterations, 2 * plain_iterations);
+  EXPECT_EQ(s.statistics().velocity_block_builds, 1);  // the same nodes: built once
+}
+
 }  // namespace
 }  // namespace dlm::fluid
