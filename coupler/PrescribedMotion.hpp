@@ -19,8 +19,9 @@
 /// Joseph & Periaux 2001, Sect. 5; Uhlmann 2005, Eq. 20):
 ///   F_k = -sum_i (Pi^T mu_k)_i,   T_k = -sum_i (x_i - X_k) x (Pi^T mu_k)_i,
 /// plus rho_f V dU/dt and rho_f J domega/dt of the fluid carried inside the body, zero for the
-/// constant motions allowed here. In the split scheme the Stokes and advection sub-steps act on
-/// the whole domain, so at steady state this is the pressure and viscous force on the body.
+/// constant motions allowed here. The Scene adds the reactions of the fluid nodes it held
+/// inside the body in the Stokes and advection sub-steps (Scene.hpp); together they are the
+/// pressure and viscous force on the body at steady state.
 
 #include <functional>
 #include <vector>

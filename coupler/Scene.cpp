@@ -224,6 +224,29 @@ void Scene::impose_initial_rigid_motion() {
   }
 }
 
+void Scene::hold_prescribed_bodies() {
+  // Direct forcing inside the body (the viscous sub-steps otherwise carry fluid through it
+  // between two projections where nu dt / h^2 is large; docs/validation.md): its interior
+  // nodes are Dirichlet nodes of Eqs. 28-29 at U + omega x r, and Eq. 30 then meets the
+  // constraint on the particle mesh as before.
+  held_.clear();
+  std::vector<int> nodes;
+  std::vector<double> vx, vy;
+  const double t_next = time_ + options_.time.dt;
+  for (int k = 0; k < particles_->n_bodies(); ++k) {
+    if (!particles_->prescribed(k)) continue;
+    const Eigen::Vector3d xi = particles_->prescribed_velocity(k, t_next);
+    for_each_node_inside(k, [&](int id, const Eigen::Vector2d& rel) {
+      held_.push_back({k, id, rel});
+      nodes.push_back(id);
+      vx.push_back(xi[0] - xi[2] * rel.y());
+      vy.push_back(xi[1] + xi[2] * rel.x());
+    });
+  }
+  fluid_->set_held_velocity(std::move(nodes), Eigen::Map<Eigen::VectorXd>(vx.data(), vx.size()),
+                            Eigen::Map<Eigen::VectorXd>(vy.data(), vy.size()));
+}
+
 void Scene::update_solid_fraction() {
   // The extra stress of a viscoelastic fluid is zero inside the rigid bodies (seed Section 2.2:
   // tau = 0 in P(t)); the indicator is built at X^{n+1}, where Eqs. 28-30 see the bodies.
@@ -258,6 +281,7 @@ void Scene::step() {
         spread_traction(nodes_n);  // forces on the excess mass -> nodal load of Eqs. 28-29
       }
     }
+    if (particles_ && particles_->any_prescribed()) hold_prescribed_bodies();
     {
       ScopedTimer t(timers_["stokes_step"]);
       stokes_step();  // u^n -> u^{n+1/3}, p^{n+1/3}
@@ -517,6 +541,14 @@ void Scene::rigidity_step() {
       scatter_rigidity_result(pi, as_rigidity, fluid_->velocity_x(), fluid_->velocity_y());
       for (int g : pi.global()) fixed_with_prescribed[g] = 1;
       for (std::size_t j = 0; j < cluster.size(); ++j) hydro_load_.col(cluster[j]) = res.load[j];
+      // and what holding its interior nodes took from the fluid in Eqs. 28-29
+      const auto& hx = fluid_->held_force_x();
+      const auto& hy = fluid_->held_force_y();
+      for (const HeldNode& h : held_) {
+        if (std::find(cluster.begin(), cluster.end(), h.body) == cluster.end()) continue;
+        const double fx = hx[h.node], fy = hy[h.node];
+        hydro_load_.col(h.body) -= Eigen::Vector3d(fx, fy, h.rel.x() * fy - h.rel.y() * fx);
+      }
       last_rigidity_residual_ = std::max(last_rigidity_residual_, res.residual);
     }
   }

@@ -38,6 +38,16 @@
 ///     settling, -> 0 for inertial settling, a blend between whose errors partly cancel.
 /// Nothing is lagged or stored; the cost is one spread per body and step.
 ///
+/// Bodies of prescribed motion have no known force to spread. Before step 3 the fluid nodes
+/// inside them at X^{n+1} are held at the body's rigid velocity of t^{n+1} as Dirichlet nodes
+/// of Eqs. 28-29 (hold_prescribed_bodies, FluidSolver::set_held_velocity: direct forcing on
+/// the grid), so the viscous sub-steps do not carry fluid through the body, and the reader
+/// puts all of the viscosity into Eq. 28 (alpha = 1: the viscous solve of Eq. 29 does not see
+/// the pressure). Eq. 30 then meets the constraint on the particle mesh as before, and the
+/// body's load adds the held nodes' reactions to its multiplier's. Without the hold the driven
+/// disk's torque was -66 % off at nu dt / h^2 = 41; with it the load is dt-independent and
+/// first order in h (the nodes strictly inside: a staircase; docs/validation.md).
+///
 /// Bodies lighter than the fluid (rigidity.virtual_mass = alpha, default 1): Eq. 30 carries
 /// the excess inertia (rho_s - rho_f)(u^{n+1} - u^n) / dt, negative for rho_s < rho_f, whose
 /// update is then an explicit extrapolation (the added-mass instability of partitioned
@@ -138,7 +148,8 @@ class Scene {
   /// body (dyn/cm, dyn per cm of depth), the fluid's whole load including buoyancy: for a free
   /// body from its momentum balance, M (U^{n+1} - U^n)/dt - M g - M A_c (and I (omega^{n+1} -
   /// omega^n)/dt - I alpha_c), which is what the multiplier of Eq. 30 gave it; for a prescribed
-  /// body what its constraint took from the fluid (PrescribedMotion.hpp). Zero before the
+  /// body what its constraint took from the fluid: its multiplier's (PrescribedMotion.hpp) and
+  /// its held nodes' reactions in Eqs. 28-29 (FluidSolver::held_force_x). Zero before the
   /// first step and in a scene without fluid.
   const Eigen::Matrix3Xd& hydrodynamic_loads() const { return hydro_load_; }
   /// The body force (cm/s^2) added to fluid.body_force to balance the mixture's weight along
@@ -177,6 +188,9 @@ class Scene {
   /// Traction coupling: the tractions at X^n (nodes_n) as the fluid's nodal load.
   void spread_traction(const std::vector<Eigen::Matrix2Xd>& nodes_n);
   void impose_initial_rigid_motion();
+  /// Bodies of prescribed motion: the fluid nodes inside them at X^{n+1} held at the body's
+  /// rigid velocity of t^{n+1} through the viscous sub-steps (FluidSolver::set_held_velocity).
+  void hold_prescribed_bodies();
   /// Momentum of the mixture, rho_f sum_i m_i u_i + sum_k (rho_k - rho_f) A_k U_k (g cm/s per cm).
   Eigen::Vector2d mixture_momentum() const;
   /// Adds a uniform velocity to fluid and bodies (a change of frame) so that the mixture's
@@ -220,7 +234,14 @@ class Scene {
   Eigen::Vector2d initial_momentum_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2Xd collision_acc_;  ///< A_c^{n+1} (Eq. 27)
   Eigen::VectorXd collision_ang_acc_;
-  Eigen::VectorXd ux_old_, uy_old_;     ///< u^n, kept for Eq. 30
+  Eigen::VectorXd ux_old_, uy_old_;  ///< u^n, kept for Eq. 30
+  /// The nodes held by hold_prescribed_bodies this step: body, node, offset from the centre.
+  struct HeldNode {
+    int body;
+    int node;
+    Eigen::Vector2d rel;
+  };
+  std::vector<HeldNode> held_;
   std::vector<double> traction_share_;  ///< per body (traction_shares); all 0: none spread
   bool traction_ = false;               ///< some share > 0
   /// Traction coupling: each body's boundary mass matrix (rotation-invariant, built once).

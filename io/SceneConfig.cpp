@@ -73,7 +73,8 @@ void read_fluid(JsonReader r, fluid::FluidOptions& f, bool& balance_weight,
            "with time_scheme bdf2 (its only value), with a viscosity that varies with the flow "
            "(carreau-yasuda, power-law, bingham) or "
            "in a scene with a body whose traction share is >= 1/2 (rigidity.coupling; the "
-           "traction's drag is consistent only then), else the seed's 1/2");
+           "traction's drag is consistent only then) or a body of prescribed motion (held in the "
+           "viscous sub-steps), else the seed's 1/2");
   r.number("beta", f.beta, Range::closed(0.0, 1.0), "",
            "share of the viscosity in the advection sub-step (Eq. 29); alpha + beta = 1. Default "
            "0 where alpha defaults to 1 (its viscous solve does not see the pressure), else 1/2");
@@ -515,6 +516,10 @@ void read_scene(JsonReader r, SceneConfig& c) {
             const std::vector<double> share = coupler::traction_shares(probe);
             all_in_eq28 = all_in_eq28 ||
                           (!share.empty() && *std::max_element(share.begin(), share.end()) >= 0.5);
+            // A body of prescribed motion is held in the viscous sub-steps (Scene.hpp), and a
+            // viscous solve of Eq. 29, which does not see the pressure, would hold it alone.
+            for (const auto& b : s.particles->bodies)
+              all_in_eq28 = all_in_eq28 || b.motion == particles::Motion::prescribed;
           }
           if (all_in_eq28) {
             f.alpha = 1.0;

@@ -481,10 +481,11 @@ TEST(Runs, FixedCylinderDragAgainstSchaeferTurek2D1) {
   // configs/cylinder_2d1.json (a fixed body, issue 16) to t = 2 s at its h = D/20: the drag
   // coefficient 2 F_x / (rho U_mean^2 D) = 500 F_x of the hydrodynamic load in particles.csv
   // against the benchmark's 5.5795 (John & Matthies 2001; Schaefer & Turek 1996: 5.57-5.59).
-  // Measured 5.882 at t = 2 s and 5.869 at the steady state (t = 8 s), +5.2 %; 5.67 (+1.6 %)
-  // at h = D/40 (docs/validation.md, fixed bodies). The band [0, +7 %] was set after measuring
-  // h = D/20; it catches a sign error, a lost factor and a drag off by more than the first-order
-  // boundary error of the fictitious domain at this mesh.
+  // Measured with the fluid inside the body held in the viscous sub-steps (coupler/Scene.hpp):
+  // 5.6733 at t = 2 s and 5.6627 at the steady state, +1.5 %; before the hold 5.882 and 5.869
+  // (+5.2 %). The band [0, +4 %] was set after measuring (it was [0, +7 %] before the hold); it
+  // catches a sign error, a lost factor, the fluid leaking through the body again and a drag
+  // off by more than the first-order boundary error of the fictitious domain at this mesh.
   const fs::path out = run_dir("cylinder_2d1");
   const Result r = run("run " + std::string(DLMFD_SOURCE_DIR) +
                        "/configs/cylinder_2d1.json --quiet --set time.end=2 --out " + out.string());
@@ -498,8 +499,9 @@ TEST(Runs, FixedCylinderDragAgainstSchaeferTurek2D1) {
   const double cd = 500.0 * last[8];
   std::printf("cylinder 2D-1, h = D/20, t = 2 s: C_D = %.4f (benchmark 5.5795)\n", cd);
   EXPECT_GT(cd, 5.5795);
-  EXPECT_LT(cd, 5.5795 * 1.07);
-  EXPECT_LT(std::abs(500.0 * last[9]), 0.2);  // lift: 0.0106 in the benchmark, -0.107 here
+  EXPECT_LT(cd, 5.5795 * 1.04);
+  // lift: 0.0106 in the benchmark, -0.0195 at the steady state here (-0.107 before the hold)
+  EXPECT_LT(std::abs(500.0 * last[9]), 0.2);
   fs::remove_all(out);
 }
 

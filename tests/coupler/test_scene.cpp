@@ -264,11 +264,16 @@ double stokes_settling_speed(const std::string& coupling, double alpha, double d
   return -scene.particles().velocities()(1, 0);
 }
 
-double faxen_speed(double drho, double g, double a, double w, double eta) {
+/// Faxen's drag on a cylinder of radius a midway between plane walls w apart is
+/// 4 pi eta U / den (Happel & Brenner 1965).
+double faxen_denominator(double a, double w) {
   const double k = 2.0 * a / w;
-  const double den = std::log(w / (2.0 * a)) - 0.9157 + 1.7244 * std::pow(k, 2) -
-                     1.7302 * std::pow(k, 4) + 2.4056 * std::pow(k, 6) - 4.5913 * std::pow(k, 8);
-  return drho * g * a * a * den / (4.0 * eta);  // F = drho g pi a^2
+  return std::log(w / (2.0 * a)) - 0.9157 + 1.7244 * std::pow(k, 2) - 1.7302 * std::pow(k, 4) +
+         2.4056 * std::pow(k, 6) - 4.5913 * std::pow(k, 8);
+}
+
+double faxen_speed(double drho, double g, double a, double w, double eta) {
+  return drho * g * a * a * faxen_denominator(a, w) / (4.0 * eta);  // F = drho g pi a^2
 }
 
 TEST(Scene, TractionCouplingGivesTheStokesDragIndependentOfDt) {
@@ -374,6 +379,96 @@ TEST(Scene, PrescribedBodyFollowsItsModulatedVelocity) {
   EXPECT_GT(x - 1.0, 0.02);
   EXPECT_GT(f_pos, 0.0);  // drag against the motion, both ways
   EXPECT_LT(f_neg, 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+/// A disk of prescribed motion (radius a, centre (lx/2, ly/2)) in a box of fluid of viscosity
+/// eta, no gravity, alpha = 1; `walls_v`: the v of the left, right and top sides (the bottom
+/// then open) or 0 for a closed box at rest. Returns the body's load (F_x, F_y, T) after `steps`.
+Eigen::Vector3d prescribed_disk_load(double lx, double ly, double a, double eta, double h,
+                                     double dt, int steps, double walls_v, double omega) {
+  coupler::SceneOptions s;
+  s.time = {0.0, dt * steps, dt};
+  fluid::FluidOptions f;
+  f.lx = lx;
+  f.ly = ly;
+  f.h = h;
+  f.viscosity = eta;
+  f.gravity = {0.0, 0.0};
+  f.alpha = 1.0;  // the reader's default for a scene with a prescribed body
+  f.beta = 0.0;
+  f.n_threads = 1;
+  if (walls_v != 0.0) {
+    for (auto side : {fluid::Side::left, fluid::Side::right, fluid::Side::top})
+      f.walls[static_cast<int>(side)].v = walls_v;
+    f.walls[static_cast<int>(fluid::Side::bottom)].type = "outflow";
+  }
+  s.fluid = f;
+  particles::ParticleOptions p;
+  p.lx = lx;
+  p.ly = ly;
+  p.gravity = {0.0, 0.0};
+  p.mesh_h = 1.5 * h;
+  p.collision.name = "none";
+  particles::ParticleSpec b;
+  b.x = lx / 2;
+  b.y = ly / 2;
+  b.shape.parameters.set("radius", a);
+  b.omega = omega;
+  b.motion = particles::Motion::prescribed;
+  p.bodies = {b};
+  s.particles = p;
+  s.rigidity.solver = "direct";
+  coupler::Scene scene(s);
+  for (int n = 0; n < steps; ++n) scene.step();
+  return scene.hydrodynamic_loads().col(0);
+}
+
+TEST(Scene, FixedDiskBetweenMovingWallsHasFaxensDragIndependentOfDt) {
+  // A fixed disk (a = 0.2) on the centre line of a 2 x 6 channel whose sides and inflow move
+  // at -0.1 cm/s, open at the bottom: the frame of a disk moving at 0.1 cm/s between walls at
+  // rest, eta = 10 (Re = 0.004, nu dt / h^2 = 230 ... 920). Faxen's drag 16.533 dyn/cm; the
+  // flow is steady by t = 0.1 s (the diffusion time W^2 / nu = 0.4 s). The fluid nodes inside
+  // the body are held in the viscous sub-steps (Scene.hpp), so the drag does not depend on
+  // dt; without that, the viscous sub-steps carried the fluid through the body (drag 1.05 at
+  // h = 1/48, dt = 0.01). Measured at the commit of this test: -3.6 % at h = 1/48, -2.1 % at
+  // 1/96 (first order: the held nodes are a staircase inside the circle), dt 0.01 against
+  // 0.0025 within 0.03 % at h = 1/48; bounds set after measuring, with a margin of 1.5x and 10x.
+  const double w = 2.0, a = 0.2, eta = 10.0, u = 0.1;
+  const double exact = 4.0 * std::acos(-1.0) * eta * u / faxen_denominator(a, w);
+  const double coarse = prescribed_disk_load(w, 6.0, a, eta, 1.0 / 48, 0.01, 10, -u, 0.0)[1];
+  const double fine = prescribed_disk_load(w, 6.0, a, eta, 1.0 / 96, 0.01, 10, -u, 0.0)[1];
+  const double coarse_dt = prescribed_disk_load(w, 6.0, a, eta, 1.0 / 48, 0.0025, 40, -u, 0.0)[1];
+  std::printf(
+      "fixed disk between moving walls: drag Faxen %.4f; h = 1/48 %.4f (dt 0.0025: "
+      "%.4f), 1/96 %.4f dyn/cm\n",
+      exact, -coarse, -coarse_dt, -fine);
+  EXPECT_NEAR(-fine / exact, 1.0, 0.03);
+  EXPECT_GT(std::abs(-coarse / exact - 1.0), 1.3 * std::abs(-fine / exact - 1.0));
+  EXPECT_NEAR(coarse_dt / coarse, 1.0, 0.003);
+}
+
+TEST(Scene, DrivenDiskTorqueDoesNotDependOnDt) {
+  // A disk (a = 0.2) turning at omega = 1 rad/s at the centre of a closed 2 x 2 box, nu = 1
+  // (Re = 0.04), h = 1/64: the torque 4 pi mu omega a^2 R^2 / (R^2 - a^2) of a circular outer
+  // wall lies between 0.5129 (R = sqrt 2, the box's circumscribed circle) and 0.5236 (R = 1,
+  // inscribed). Before the fluid nodes inside the body were held, the torque was -0.175 at
+  // dt = 0.01 and -0.413 at 0.001 (nu dt / h^2 = 41 and 4.1; docs/validation.md). Measured at
+  // the commit of this test, t = 0.3 s: -0.4888 and -0.4904 at dt = 0.01 and 0.0025 (nu dt / h^2
+  // = 41 and 10), 5 % below the band (first order in h: the staircase of held nodes; -0.5073 at
+  // h = 1/128); bounds set after measuring.
+  const double coarse_dt =
+      prescribed_disk_load(2.0, 2.0, 0.2, 1.0, 1.0 / 64, 0.01, 30, 0.0, 1.0)[2];
+  const double fine_dt =
+      prescribed_disk_load(2.0, 2.0, 0.2, 1.0, 1.0 / 64, 0.0025, 120, 0.0, 1.0)[2];
+  std::printf("driven disk torque: dt 0.01 %.4f, dt 0.0025 %.4f (band 0.5129 ... 0.5236)\n",
+              coarse_dt, fine_dt);
+  EXPECT_NEAR(coarse_dt / fine_dt, 1.0, 0.01);
+  EXPECT_GT(-coarse_dt, 0.5129 * 0.9);
+  EXPECT_LT(-coarse_dt, 0.5236 * 1.02);
 }
 
 }  // namespace
