@@ -232,11 +232,13 @@ void Scene::hold_prescribed_bodies() {
   held_.clear();
   std::vector<int> nodes;
   std::vector<double> vx, vy;
+  std::vector<char> taken(static_cast<std::size_t>(fluid_->mesh().n_nodes()), 0);
   const double t_next = time_ + options_.time.dt;
   for (int k = 0; k < particles_->n_bodies(); ++k) {
     if (!particles_->prescribed(k)) continue;
     const Eigen::Vector3d xi = particles_->prescribed_velocity(k, t_next);
     for_each_node_inside(k, [&](int id, const Eigen::Vector2d& rel) {
+      if (taken[static_cast<std::size_t>(id)]++) return;  // two driven bodies overlap: the first
       held_.push_back({k, id, rel});
       nodes.push_back(id);
       vx.push_back(xi[0] - xi[2] * rel.y());
