@@ -198,7 +198,7 @@ int run_scene(const io::SceneConfig& config, const RunControl& control) {
     const auto& fs = scene.fluid().statistics();
     record.statistics["last_stokes_iterations"] = fs.stokes_iterations;
     record.statistics["last_stokes_residual"] = fs.stokes_residual;
-    if (fs.velocity_block_builds > 0)  // held nodes of moving prescribed bodies (Scene.hpp)
+    if (fs.velocity_block_builds > 0)  // the held nodes of prescribed bodies changed (Scene.hpp)
       record.statistics["velocity_block_builds"] = static_cast<double>(fs.velocity_block_builds);
     if (fs.max_outflow_backflow > 0.0) {  // detected and reported, not silent
       record.statistics["max_outflow_backflow"] = fs.max_outflow_backflow;

@@ -543,15 +543,14 @@ void Scene::rigidity_step() {
       scatter_rigidity_result(pi, as_rigidity, fluid_->velocity_x(), fluid_->velocity_y());
       for (int g : pi.global()) fixed_with_prescribed[g] = 1;
       for (std::size_t j = 0; j < cluster.size(); ++j) hydro_load_.col(cluster[j]) = res.load[j];
-      // and what holding its interior nodes took from the fluid in Eqs. 28-29
-      const auto& hx = fluid_->held_force_x();
-      const auto& hy = fluid_->held_force_y();
-      for (const HeldNode& h : held_) {
-        if (std::find(cluster.begin(), cluster.end(), h.body) == cluster.end()) continue;
-        const double fx = hx[h.node], fy = hy[h.node];
-        hydro_load_.col(h.body) -= Eigen::Vector3d(fx, fy, h.rel.x() * fy - h.rel.y() * fx);
-      }
       last_rigidity_residual_ = std::max(last_rigidity_residual_, res.residual);
+    }
+    // and what holding their interior nodes took from the fluid in Eqs. 28-29
+    const auto& hx = fluid_->held_force_x();
+    const auto& hy = fluid_->held_force_y();
+    for (const HeldNode& h : held_) {
+      const double fx = hx[h.node], fy = hy[h.node];
+      hydro_load_.col(h.body) -= Eigen::Vector3d(fx, fy, h.rel.x() * fy - h.rel.y() * fx);
     }
   }
   const double dt = options_.time.dt;

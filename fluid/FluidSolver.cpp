@@ -280,14 +280,14 @@ void FluidSolver::stokes_step(double t_next) {
     held_fx_.resize(0);
     held_fy_.resize(0);
   } else {  // what holding took: the residual A u - B^T p - f of the held rows
-    const auto& a = stokes_->velocity_block().full_matrix();
-    const Eigen::VectorXd rx = a * ux_ - ops_->divergence_x().transpose() * p_ - fx;
-    const Eigen::VectorXd ry = a * uy_ - ops_->divergence_y().transpose() * p_ - fy;
+    const auto& a = stokes_->velocity_block().full_matrix();  // row-major: the held rows only
+    const Eigen::VectorXd gx = ops_->divergence_x().transpose() * p_;
+    const Eigen::VectorXd gy = ops_->divergence_y().transpose() * p_;
     held_fx_.setZero(mesh_.n_nodes());
     held_fy_.setZero(mesh_.n_nodes());
     for (int node : held_) {
-      held_fx_[node] = rx[node];
-      held_fy_[node] = ry[node];
+      held_fx_[node] = a.row(node).dot(ux_) - gx[node] - fx[node];
+      held_fy_[node] = a.row(node).dot(uy_) - gy[node] - fy[node];
     }
   }
   stats_.stokes_iterations = r.iterations;
@@ -336,11 +336,9 @@ void FluidSolver::advect_velocity() {
     block.solve_full(fx, fy, boundary_x(), boundary_y(), ux_, uy_);
     if (!held_.empty()) {
       const auto& a = block.full_matrix();
-      const Eigen::VectorXd rx = a * ux_ - fx;
-      const Eigen::VectorXd ry = a * uy_ - fy;
       for (int node : held_) {
-        held_fx_[node] += rx[node];
-        held_fy_[node] += ry[node];
+        held_fx_[node] += a.row(node).dot(ux_) - fx[node];
+        held_fy_[node] += a.row(node).dot(uy_) - fy[node];
       }
     }
   } else {

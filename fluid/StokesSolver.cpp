@@ -80,16 +80,20 @@ StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& d
   b0yt_ = b0y_.transpose();
   if (std::find(held.begin(), held.end(), 1) != held.end()) {
     Eigen::VectorXd all = Eigen::VectorXd::Zero(ops.divergence_x().rows());
-    fluid_share_ = all;
+    Eigen::VectorXd fluid = all;
     for (const auto* b : {&ops.divergence_x(), &ops.divergence_y()})
       for (int r = 0; r < b->outerSize(); ++r)
         for (FluidOperators::Matrix::InnerIterator it(*b, r); it; ++it) {
           all[it.row()] += it.value() * it.value();
-          if (!held[static_cast<std::size_t>(it.col())])
-            fluid_share_[it.row()] += it.value() * it.value();
+          if (!held[static_cast<std::size_t>(it.col())]) fluid[it.row()] += it.value() * it.value();
         }
-    for (Eigen::Index q = 0; q < all.size(); ++q)
-      fluid_share_[q] = all[q] > 0.0 ? fluid_share_[q] / all[q] : 1.0;
+    // The preconditioner's mass w_q M_p; a pressure node without fluid gets none (dead_).
+    weighted_mass_ = ops.pressure_lumped_mass();
+    for (Eigen::Index q = 0; q < all.size(); ++q) {
+      const double w = all[q] > 0.0 ? fluid[q] / all[q] : 1.0;
+      if (w == 0.0) dead_.push_back(static_cast<int>(q));
+      weighted_mass_[q] *= w;
+    }
   }
 }
 
@@ -106,27 +110,17 @@ void StokesSolver::set_mass_coefficient(double c_mass) {
 void StokesSolver::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
   Eigen::VectorXd rr = r;
   gauge(rr);
-  if (fluid_share_.size()) {  // held nodes (above): w_q M_p, zero where w_q = 0
-    for (Eigen::Index q = 0; q < rr.size(); ++q)
-      if (fluid_share_[q] == 0.0) rr[q] = 0.0;
-    z = c_visc_ * rr.cwiseQuotient(ops_.pressure_lumped_mass().cwiseProduct(fluid_share_));
-    for (Eigen::Index q = 0; q < rr.size(); ++q)
-      if (fluid_share_[q] == 0.0) z[q] = 0.0;
-    if (c_mass_ > 0.0) {
-      Eigen::VectorXd y;
-      poisson_.solve(rr, y);
-      for (Eigen::Index q = 0; q < rr.size(); ++q)
-        if (fluid_share_[q] == 0.0) y[q] = 0.0;
-      z += c_mass_ * y;
-    }
-    gauge(z);
-    return;
-  }
-  // Cahouet & Chabard 1988: z = c_mass K_p^{-1} r + c_visc M_p^{-1} r.
-  z = c_visc_ * rr.cwiseQuotient(ops_.pressure_lumped_mass());
+  // Cahouet & Chabard 1988: z = c_mass K_p^{-1} r + c_visc M_p^{-1} r; with held nodes M_p is
+  // weighted and both terms are zero at the pressure nodes without fluid (StokesSolver.hpp).
+  const bool hole = weighted_mass_.size() > 0;
+  for (int q : dead_) rr[q] = 0.0;
+  z = rr.cwiseQuotient(hole ? weighted_mass_ : ops_.pressure_lumped_mass());
+  for (int q : dead_) z[q] = 0.0;  // 0 / 0 there
+  z *= c_visc_;
   if (c_mass_ > 0.0) {
     Eigen::VectorXd y;
     poisson_.solve(rr, y);
+    for (int q : dead_) y[q] = 0.0;
     z += c_mass_ * y;
   }
   gauge(z);

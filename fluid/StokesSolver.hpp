@@ -108,7 +108,8 @@ class StokesSolver {
   FluidOperators::Matrix b0yt_;
   PressurePoissonSolver poisson_;  // K_p^{-1} of the preconditioner
   bool open_ = false;              // an outflow side: p has no kernel, no zero mean
-  Eigen::VectorXd fluid_share_;    // w_q with held nodes (empty: none)
+  Eigen::VectorXd weighted_mass_;  // w_q M_p with held nodes (empty: none)
+  std::vector<int> dead_;          // pressure nodes with w_q = 0
   /// Removes the constants in a closed box (the kernel of B0^T); nothing in an open one.
   void gauge(Eigen::VectorXd& v) const;
 };
