@@ -86,12 +86,12 @@ FluidSolver::FluidSolver(const FluidOptions& options, double dt)
   bdf2_ = options_.time_scheme == "bdf2";
   const double c_mass = options_.density / dt_;
   // bdf2 starts with rho/dt too (its backward Euler first step; stokes_step switches).
-  mask_ = dirichlet_;
-  stokes_ = std::make_unique<StokesSolver>(*ops_, mask_, c_mass, options_.alpha * eta,
+  held_mask_.assign(dirichlet_.size(), 0);
+  stokes_ = std::make_unique<StokesSolver>(*ops_, dirichlet_, c_mass, options_.alpha * eta,
                                            options_.solver_tol, options_.max_iterations,
                                            options_.velocity_solver, pressure_outflow);
   if (options_.beta > 0.0 && options_.beta != options_.alpha) {
-    beta_block_ = make_velocity_block_solver(options_.velocity_solver, *ops_, mask_, c_mass,
+    beta_block_ = make_velocity_block_solver(options_.velocity_solver, *ops_, dirichlet_, c_mass,
                                              options_.beta * eta, options_.solver_tol);
   }
   ux_ = wall_x_;
@@ -160,40 +160,28 @@ void FluidSolver::set_held_velocity(std::vector<int> nodes, Eigen::VectorXd ux,
     throw std::invalid_argument("FluidSolver::set_held_velocity: " + std::to_string(nodes.size()) +
                                 " nodes with " + std::to_string(ux.size()) + " and " +
                                 std::to_string(uy.size()) + " values");
-  std::vector<char> mask = dirichlet_;
+  std::vector<char> mask(n, 0);
   for (int node : nodes) {
-    if (node < 0 || static_cast<std::size_t>(node) >= n || mask[static_cast<std::size_t>(node)])
+    if (node < 0 || static_cast<std::size_t>(node) >= n ||
+        dirichlet_[static_cast<std::size_t>(node)] || mask[static_cast<std::size_t>(node)])
       throw std::invalid_argument("FluidSolver::set_held_velocity: node " + std::to_string(node) +
                                   " is out of range, a wall node or given twice");
     mask[static_cast<std::size_t>(node)] = 1;
   }
-  if (mask != mask_) {
-    mask_.swap(mask);
-    rebuild_ = true;
+  if (mask != held_mask_) {
+    held_mask_.swap(mask);
+    held_changed_ = true;
   }
   held_ = std::move(nodes);
   held_x_ = std::move(ux);
   held_y_ = std::move(uy);
 }
 
-void FluidSolver::rebuild_velocity_blocks() {
-  // The old blocks go first, so that the peak memory stays that of one set.
-  const double c_mass = stokes_->velocity_block().c_mass();
-  const double eta = rheology_->implicit_viscosity();
-  const bool beta = beta_block_ != nullptr;
-  stokes_.reset();
-  beta_block_.reset();
-  std::vector<char> held(mask_.size(), 0);
-  for (int node : held_) held[static_cast<std::size_t>(node)] = 1;
-  stokes_ = std::make_unique<StokesSolver>(*ops_, mask_, c_mass, options_.alpha * eta,
-                                           options_.solver_tol, options_.max_iterations,
-                                           options_.velocity_solver, pressure_outflow_, held);
-  if (beta)
-    beta_block_ =
-        make_velocity_block_solver(options_.velocity_solver, *ops_, mask_, options_.density / dt_,
-                                   options_.beta * eta, options_.solver_tol);
-  rebuild_ = false;
-  ++stats_.velocity_block_builds;
+void FluidSolver::hold_in_velocity_blocks() {
+  bool built = stokes_->set_held(held_mask_);
+  if (beta_block_) built = beta_block_->set_held(held_mask_) || built;
+  if (built) ++stats_.velocity_block_builds;
+  held_changed_ = false;
 }
 
 RheologyContext FluidSolver::context(double t) const {
@@ -229,7 +217,7 @@ void FluidSolver::check_fields(const char* where, double t) const {
 void FluidSolver::stokes_step(double t_next) {
   const auto t0 = std::chrono::steady_clock::now();
   update_wall_data(t_next);
-  if (rebuild_) rebuild_velocity_blocks();
+  if (held_changed_) hold_in_velocity_blocks();
   if (!held_.empty()) {
     bc_x_ = wall_x_;
     bc_y_ = wall_y_;

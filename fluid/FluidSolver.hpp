@@ -127,7 +127,8 @@ class FluidSolver {
   /// that the viscous sub-steps see the body and do not carry fluid through it (issue 16: a
   /// driven disk's torque was dt-dependent where nu dt / h^2 is large). ux, uy: the values at
   /// `nodes`, in the same order; empty vectors: none. Where the set of nodes changes, the next
-  /// stokes_step builds the velocity blocks (and factors them) again. Throws
+  /// stokes_step hands it to the velocity blocks (VelocityBlockSolver::set_held: the structured
+  /// path masks its iteration, Cholesky and PETSc factor again). Throws
   /// std::invalid_argument for a wall node, a node out of range or repeated, or a size mismatch.
   void set_held_velocity(std::vector<int> nodes, Eigen::VectorXd ux, Eigen::VectorXd uy);
   /// The force (dyn/cm) each held node exerted on the fluid over the last step, the momentum
@@ -186,8 +187,8 @@ class FluidSolver {
   /// The Dirichlet data of the velocity solves: the wall data, with the held values if any.
   const Eigen::VectorXd& boundary_x() const { return held_.empty() ? wall_x_ : bc_x_; }
   const Eigen::VectorXd& boundary_y() const { return held_.empty() ? wall_y_ : bc_y_; }
-  /// Builds the Stokes solver and the beta block again on mask_ (the held set changed).
-  void rebuild_velocity_blocks();
+  /// Gives the velocity blocks the held set held_mask_ (it changed).
+  void hold_in_velocity_blocks();
   void update_wall_data(double t);
   void check_wall_flux() const;
   void check_fields(const char* where, double t) const;
@@ -200,14 +201,14 @@ class FluidSolver {
   std::unique_ptr<FluidOperators> ops_;
   std::unique_ptr<Rheology> rheology_;
   WallConditions walls_;
-  std::vector<char> dirichlet_;  // the wall nodes (dirichlet_mask())
-  std::vector<char> mask_;       // the velocity solves' Dirichlet nodes: walls and held nodes
+  std::vector<char> dirichlet_;         // the wall nodes (dirichlet_mask())
+  std::vector<char> held_mask_;         // per node: 1 at the held nodes
   std::vector<char> pressure_outflow_;  // StokesSolver's pressure_outflow
   std::vector<int> held_;               // set_held_velocity
   Eigen::VectorXd held_x_;
   Eigen::VectorXd held_y_;
-  bool rebuild_ = false;  // mask_ changed: rebuild the velocity blocks before the next solve
-  Eigen::VectorXd bc_x_;  // wall data with the held values (boundary_x())
+  bool held_changed_ = false;  // held_mask_ changed: tell the velocity blocks before solving
+  Eigen::VectorXd bc_x_;       // wall data with the held values (boundary_x())
   Eigen::VectorXd bc_y_;
   Eigen::VectorXd held_fx_;  // held_force_x()
   Eigen::VectorXd held_fy_;

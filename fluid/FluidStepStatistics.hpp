@@ -9,8 +9,8 @@ struct FluidStepStatistics {
   double stokes_residual = 0.0;    ///< its final relative residual
   double stokes_seconds = 0.0;     ///< wall time of the last Stokes sub-step, s
   double advection_seconds = 0.0;  ///< wall time of the last advection sub-step, s
-  /// Builds of the velocity blocks after the constructor's (the held nodes changed;
-  /// FluidSolver.hpp)
+  /// Factorisations of the velocity blocks after the constructor's (the held nodes changed on
+  /// the Cholesky or PETSc path; the structured path masks them instead: FluidSolver.hpp)
   long long velocity_block_builds = 0;
   /// Largest inward normal speed at an outflow node after the last step (backflow through a
   /// do-nothing side, which the condition does not control), cm/s; 0 without outflow.

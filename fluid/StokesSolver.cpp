@@ -26,7 +26,7 @@ void StokesSolver::gauge(Eigen::VectorXd& v) const {
 StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& dirichlet,
                            double c_mass, double c_visc, double tol, int max_iterations,
                            const core::ModelChoice& velocity_solver,
-                           const std::vector<char>& pressure_outflow, const std::vector<char>& held)
+                           const std::vector<char>& pressure_outflow)
     : ops_(ops),
       dirichlet_(dirichlet),
       velocity_solver_(velocity_solver),
@@ -78,23 +78,31 @@ StokesSolver::StokesSolver(const FluidOperators& ops, const std::vector<char>& d
   b0y_ = restrict_columns(ops.divergence_y());
   b0xt_ = b0x_.transpose();
   b0yt_ = b0y_.transpose();
-  if (std::find(held.begin(), held.end(), 1) != held.end()) {
-    Eigen::VectorXd all = Eigen::VectorXd::Zero(ops.divergence_x().rows());
-    Eigen::VectorXd fluid = all;
-    for (const auto* b : {&ops.divergence_x(), &ops.divergence_y()})
-      for (int r = 0; r < b->outerSize(); ++r)
-        for (FluidOperators::Matrix::InnerIterator it(*b, r); it; ++it) {
-          all[it.row()] += it.value() * it.value();
-          if (!held[static_cast<std::size_t>(it.col())]) fluid[it.row()] += it.value() * it.value();
-        }
-    // The preconditioner's mass w_q M_p; a pressure node without fluid gets none (dead_).
-    weighted_mass_ = ops.pressure_lumped_mass();
-    for (Eigen::Index q = 0; q < all.size(); ++q) {
-      const double w = all[q] > 0.0 ? fluid[q] / all[q] : 1.0;
-      if (w == 0.0) dead_.push_back(static_cast<int>(q));
-      weighted_mass_[q] *= w;
-    }
+}
+
+bool StokesSolver::set_held(const std::vector<char>& held) {
+  const bool built = block_->set_held(held);
+  held_ = held;
+  weighted_mass_.resize(0);
+  dead_.clear();
+  if (block_->held().empty()) return built;
+  const auto& ops = ops_;
+  Eigen::VectorXd all = Eigen::VectorXd::Zero(ops.divergence_x().rows());
+  Eigen::VectorXd fluid = all;
+  for (const auto* b : {&ops.divergence_x(), &ops.divergence_y()})
+    for (int r = 0; r < b->outerSize(); ++r)
+      for (FluidOperators::Matrix::InnerIterator it(*b, r); it; ++it) {
+        all[it.row()] += it.value() * it.value();
+        if (!held[static_cast<std::size_t>(it.col())]) fluid[it.row()] += it.value() * it.value();
+      }
+  // The preconditioner's mass w_q M_p; a pressure node without fluid gets none (dead_).
+  weighted_mass_ = ops.pressure_lumped_mass();
+  for (Eigen::Index q = 0; q < all.size(); ++q) {
+    const double w = all[q] > 0.0 ? fluid[q] / all[q] : 1.0;
+    if (w == 0.0) dead_.push_back(static_cast<int>(q));
+    weighted_mass_[q] *= w;
   }
+  return built;
 }
 
 void StokesSolver::set_mass_coefficient(double c_mass) {
@@ -104,6 +112,7 @@ void StokesSolver::set_mass_coefficient(double c_mass) {
   if (c_mass == c_mass_) return;
   block_.reset();
   block_ = make_velocity_block_solver(velocity_solver_, ops_, dirichlet_, c_mass, c_visc_, tol_);
+  if (!held_.empty()) block_->set_held(held_);
   c_mass_ = c_mass;
 }
 
@@ -167,6 +176,8 @@ StokesSolver::Result StokesSolver::solve(const Eigen::VectorXd& fx, const Eigen:
     vx = block_->restrict(ux);
     vy = block_->restrict(uy);
   }
+  block_->hold(udx, vx);  // the held unknowns' values (set_held)
+  block_->hold(udy, vy);
   if (warm) {
     gradient(p, wx, wy);
     wx += bx;
@@ -187,6 +198,8 @@ StokesSolver::Result StokesSolver::solve(const Eigen::VectorXd& fx, const Eigen:
   if (warm) {
     Eigen::VectorXd sx;
     Eigen::VectorXd sy;
+    block_->hold(udx, sx);
+    block_->hold(udy, sy);
     block_->solve_interior(bx, by, sx, sy, 1e-3);
     Eigen::VectorXd r_ref;
     divergence(sx, sy, r_ref);

@@ -22,8 +22,9 @@
 /// solve, and stops when ||r||_P <= tol ||r_0||_P, r_0 the residual of the zero pressure
 /// (scale-free; with multigrid that reference needs only 1e-3 accuracy and is computed so).
 ///
-/// Held nodes (`held`, a subset of the Dirichlet nodes inside the domain: the fluid inside a
-/// body of prescribed motion, FluidSolver::set_held_velocity) are a hole in the fluid. The
+/// Held nodes (set_held: velocity unknowns inside the domain whose values are given, the fluid
+/// inside a body of prescribed motion, FluidSolver::set_held_velocity) are a hole in the
+/// fluid; the velocity block keeps them in place (VelocityBlockSolver::set_held). The
 /// pressure nodes whose divergence rows see only held nodes are then in the kernel of S, and
 /// next to the hole a pressure node's Schur row sees only the fluid part of its support. The
 /// preconditioner follows: its lumped mass M_p is weighted by the fluid share w_q of row q of
@@ -63,10 +64,17 @@ class StokesSolver {
   StokesSolver(const FluidOperators& ops, const std::vector<char>& dirichlet, double c_mass,
                double c_visc, double tol, int max_iterations,
                const core::ModelChoice& velocity_solver = {"auto", {}},
-               const std::vector<char>& pressure_outflow = {}, const std::vector<char>& held = {});
+               const std::vector<char>& pressure_outflow = {});
 
-  /// Solves the problem above. fx, fy: load vectors (int f . phi_i, all nodes; Dirichlet rows
-  /// ignored); udx, udy: full vectors read at Dirichlet nodes only; p: initial guess in, zero-mean
+  /// Holds the velocity unknowns flagged in `held` (per node, not Dirichlet nodes) at the values
+  /// solve() reads from udx, udy there, and adapts the preconditioner to the hole (above). An
+  /// empty or all-zero vector holds none. Returns true if the velocity block built a factor
+  /// (VelocityBlockSolver::set_held; the structured path builds nothing).
+  bool set_held(const std::vector<char>& held);
+
+  /// Solves the problem above. fx, fy: load vectors (int f . phi_i, all nodes; Dirichlet and
+  /// held rows ignored); udx, udy: full vectors read at Dirichlet and held nodes only; p:
+  /// initial guess in, zero-mean
   /// solution out; ux, uy: solution out (with multigrid, an initial guess in if of mesh size). The
   /// Dirichlet data must have zero net flux (the caller checks). Throws FluidFailure if Uzawa-CG
   /// does not converge within max_iterations or produces a non-finite value.
@@ -108,6 +116,7 @@ class StokesSolver {
   FluidOperators::Matrix b0yt_;
   PressurePoissonSolver poisson_;  // K_p^{-1} of the preconditioner
   bool open_ = false;              // an outflow side: p has no kernel, no zero mean
+  std::vector<char> held_;         // set_held's flags (for set_mass_coefficient)
   Eigen::VectorXd weighted_mass_;  // w_q M_p with held nodes (empty: none)
   std::vector<int> dead_;          // pressure nodes with w_q = 0
   /// Removes the constants in a closed box (the kernel of B0^T); nothing in an open one.

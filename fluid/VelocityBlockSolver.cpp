@@ -62,36 +62,87 @@ VelocityBlockSolver::VelocityBlockSolver(const FluidOperators& ops,
   if (method == Method::structured)
     mg_ = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc, cg_max_condition);
   if (mg_) return;  // no factor needed
-  // A_II: its lower triangle for the Cholesky factor, all of it (on every process) for PETSc.
-  const bool lower_only = method != Method::petsc;
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<std::size_t>(a_full_.nonZeros()));
-  for (int r = 0; r < a_full_.outerSize(); ++r) {
-    if (to_interior_[r] < 0) continue;
-    for (FluidOperators::Matrix::InnerIterator it(a_full_, r); it; ++it) {
-      const int c = to_interior_[it.col()];
-      if (c >= 0 && (!lower_only || c <= to_interior_[r]))
-        t.emplace_back(to_interior_[r], c, it.value());
-    }
-  }
-  if (method == Method::petsc) {
-    Eigen::SparseMatrix<double, Eigen::RowMajor> a_ii(n_interior(), n_interior());
-    a_ii.setFromTriplets(t.begin(), t.end());
+  petsc_wanted_ = method == Method::petsc;
+  if (petsc_wanted_) {
     // The diagonal preconditions a well-conditioned block best, as on the structured path:
     // its condition bound from the stencil's symbol where the mesh has one (no hierarchy is
     // built for the probe), else algebraic multigrid.
     const auto probe = VelocityMultigrid::try_build(ops, dirichlet, c_mass, c_visc, 1e300);
-    const bool jacobi = probe && cg_max_condition > 0.0 && probe->condition() <= cg_max_condition;
-    petsc_ = std::make_unique<PetscVelocityBlock>(a_ii, jacobi);
+    petsc_jacobi_ = probe && cg_max_condition > 0.0 && probe->condition() <= cg_max_condition;
+  }
+  factor();
+}
+
+void VelocityBlockSolver::factor() {
+  // A_FF (A_II without the held unknowns): its lower triangle for the Cholesky factor, all of
+  // it (on every process) for PETSc.
+  petsc_.reset();
+  const bool lower_only = !petsc_wanted_;
+  const int n_free = free_.empty() ? n_interior() : static_cast<int>(free_.size());
+  auto free_index = [&](int node) {
+    const int k = to_interior_[static_cast<std::size_t>(node)];
+    return k < 0 || free_.empty() ? k : to_free_[static_cast<std::size_t>(k)];
+  };
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<std::size_t>(a_full_.nonZeros()));
+  for (int r = 0; r < a_full_.outerSize(); ++r) {
+    const int row = free_index(r);
+    if (row < 0) continue;
+    for (FluidOperators::Matrix::InnerIterator it(a_full_, r); it; ++it) {
+      const int c = free_index(static_cast<int>(it.col()));
+      if (c >= 0 && (!lower_only || c <= row)) t.emplace_back(row, c, it.value());
+    }
+  }
+  if (petsc_wanted_) {
+    Eigen::SparseMatrix<double, Eigen::RowMajor> a(n_free, n_free);
+    a.setFromTriplets(t.begin(), t.end());
+    petsc_ = std::make_unique<PetscVelocityBlock>(a, petsc_jacobi_);
     return;
   }
-  Eigen::SparseMatrix<double> a_ii(n_interior(), n_interior());
-  a_ii.setFromTriplets(t.begin(), t.end());
-  llt_.compute(a_ii);
+  Eigen::SparseMatrix<double> a(n_free, n_free);
+  a.setFromTriplets(t.begin(), t.end());
+  llt_.compute(a);
   if (llt_.info() != Eigen::Success) {
     throw FluidFailure("velocity block: sparse Cholesky factorisation failed (c_mass = " +
-                       std::to_string(c_mass) + ", c_visc = " + std::to_string(c_visc) + ")");
+                       std::to_string(c_mass_) + ", c_visc = " + std::to_string(c_visc_) + ")");
   }
+}
+
+bool VelocityBlockSolver::set_held(const std::vector<char>& held) {
+  std::vector<int> h;
+  for (std::size_t n = 0; n < held.size(); ++n) {
+    if (!held[n]) continue;
+    const int k = n < to_interior_.size() ? to_interior_[n] : -1;
+    if (k < 0)
+      throw std::invalid_argument("VelocityBlockSolver::set_held: node " + std::to_string(n) +
+                                  " is not an unknown of the block (a wall node or outside)");
+    h.push_back(k);
+  }
+  if (h == held_) return false;
+  held_.swap(h);
+  if (mg_) {
+    mg_->set_held(held_);
+    return false;
+  }
+  free_.clear();
+  to_free_.clear();
+  if (!held_.empty()) {
+    to_free_.assign(static_cast<std::size_t>(n_interior()), 0);
+    for (int k : held_) to_free_[static_cast<std::size_t>(k)] = -1;
+    for (int k = 0; k < n_interior(); ++k) {
+      if (to_free_[static_cast<std::size_t>(k)] < 0) continue;
+      to_free_[static_cast<std::size_t>(k)] = static_cast<int>(free_.size());
+      free_.push_back(k);
+    }
+  }
+  factor();
+  return true;
+}
+
+void VelocityBlockSolver::hold(const Eigen::VectorXd& full, Eigen::VectorXd& x) const {
+  if (held_.empty()) return;
+  if (x.size() != n_interior()) x.setZero(n_interior());
+  for (int k : held_) x[k] = full[interior_[static_cast<std::size_t>(k)]];
 }
 
 Eigen::VectorXd VelocityBlockSolver::dirichlet_values(const Eigen::VectorXd& full) const {
@@ -124,34 +175,73 @@ bool VelocityBlockSolver::uses_diagonal_cg() const {
 }
 
 void VelocityBlockSolver::solve_interior(Eigen::VectorXd& rx, Eigen::VectorXd& ry) const {
-  if (iterative()) {
-    Eigen::VectorXd x;
-    Eigen::VectorXd y;
-    solve_interior(rx, ry, x, y, tol_);
-    rx.swap(x);
-    ry.swap(y);
+  Eigen::VectorXd x;
+  Eigen::VectorXd y;
+  solve_interior(rx, ry, x, y, tol_);
+  rx.swap(x);
+  ry.swap(y);
+}
+
+Eigen::VectorXd VelocityBlockSolver::free_rhs(const Eigen::VectorXd& b,
+                                              const Eigen::VectorXd& x) const {
+  if (held_.empty()) return b;
+  // b_F - A_FH x_H (a_full_ is symmetric: the held columns are read as the held rows).
+  Eigen::VectorXd t = b;
+  if (x.size() == n_interior()) {
+    for (int k : held_) {
+      const double v = x[k];
+      if (v == 0.0) continue;
+      for (FluidOperators::Matrix::InnerIterator it(a_full_,
+                                                    interior_[static_cast<std::size_t>(k)]);
+           it; ++it) {
+        const int j = to_interior_[static_cast<std::size_t>(it.col())];
+        if (j >= 0) t[j] -= it.value() * v;
+      }
+    }
+  }
+  Eigen::VectorXd f(static_cast<Eigen::Index>(free_.size()));
+  for (std::size_t i = 0; i < free_.size(); ++i) f[static_cast<Eigen::Index>(i)] = t[free_[i]];
+  return f;
+}
+
+void VelocityBlockSolver::scatter_free(const Eigen::VectorXd& f, Eigen::VectorXd& x) const {
+  if (held_.empty()) {
+    x = f;
     return;
   }
-  // The two components are independent triangular sweeps: one per thread.
-#pragma omp parallel for schedule(static, 1) \
-    num_threads(component_threads()) if (n_interior() > 20000)
-  for (int c = 0; c < 2; ++c) {
-    Eigen::VectorXd& r = c == 0 ? rx : ry;
-    r = llt_.solve(r);
-  }
+  if (x.size() != n_interior()) x.setZero(n_interior());  // held values 0
+  for (std::size_t i = 0; i < free_.size(); ++i) x[free_[i]] = f[static_cast<Eigen::Index>(i)];
 }
 
 void VelocityBlockSolver::solve_interior(const Eigen::VectorXd& bx, const Eigen::VectorXd& by,
                                          Eigen::VectorXd& x, Eigen::VectorXd& y, double tol) const {
   if (!iterative()) {
-    x = bx;
-    y = by;
-    solve_interior(x, y);
+    // The two components are independent triangular sweeps: one per thread.
+    Eigen::VectorXd fx = free_rhs(bx, x);
+    Eigen::VectorXd fy = free_rhs(by, y);
+#pragma omp parallel for schedule(static, 1) \
+    num_threads(component_threads()) if (n_interior() > 20000)
+    for (int c = 0; c < 2; ++c) {
+      Eigen::VectorXd& r = c == 0 ? fx : fy;
+      r = llt_.solve(r);
+    }
+    scatter_free(fx, x);
+    scatter_free(fy, y);
     return;
   }
   if (petsc_) {  // distributed over the processes: one component after the other
-    mg_iterations_[0] += petsc_->solve(bx, x, tol, kMaxPetscIterations);
-    mg_iterations_[1] += petsc_->solve(by, y, tol, kMaxPetscIterations);
+    for (int c = 0; c < 2; ++c) {
+      Eigen::VectorXd& v = c == 0 ? x : y;
+      const Eigen::VectorXd f = free_rhs(c == 0 ? bx : by, v);
+      Eigen::VectorXd g;
+      if (v.size() == n_interior()) {  // the initial guess on the free unknowns
+        g.resize(f.size());
+        for (Eigen::Index i = 0; i < f.size(); ++i)
+          g[i] = held_.empty() ? v[i] : v[free_[static_cast<std::size_t>(i)]];
+      }
+      mg_iterations_[c] += petsc_->solve(f, g, tol, kMaxPetscIterations);
+      scatter_free(g, v);
+    }
     return;
   }
   // Exceptions must not leave an OpenMP region: keep the first message, rethrow after.
@@ -176,19 +266,17 @@ void VelocityBlockSolver::solve_full(const Eigen::VectorXd& fx, const Eigen::Vec
   // Dirichlet lifting: f_I - A_ID u_D.
   Eigen::VectorXd rx = lifted_rhs(fx, udx);
   Eigen::VectorXd ry = lifted_rhs(fy, udy);
-  if (iterative()) {
-    Eigen::VectorXd gx;
-    Eigen::VectorXd gy;
-    if (ux.size() == n_nodes() && uy.size() == n_nodes()) {  // initial guess
-      gx = restrict(ux);
-      gy = restrict(uy);
-    }
-    solve_interior(rx, ry, gx, gy, tol_);
-    rx.swap(gx);
-    ry.swap(gy);
-  } else {
-    solve_interior(rx, ry);
+  Eigen::VectorXd gx;
+  Eigen::VectorXd gy;
+  if (iterative() && ux.size() == n_nodes() && uy.size() == n_nodes()) {  // initial guess
+    gx = restrict(ux);
+    gy = restrict(uy);
   }
+  hold(udx, gx);
+  hold(udy, gy);
+  solve_interior(rx, ry, gx, gy, tol_);
+  rx.swap(gx);
+  ry.swap(gy);
   if (ux.size() != n_nodes()) ux.resize(n_nodes());
   if (uy.size() != n_nodes()) uy.resize(n_nodes());
   for (int n : dirichlet_nodes_) {
@@ -209,7 +297,8 @@ std::size_t VelocityBlockSolver::memory_bytes() const {
          (petsc_ ? petsc_->memory_bytes() : 0) +
          static_cast<std::size_t>(a_id_.nonZeros()) * (sizeof(double) + sizeof(int)) +
          static_cast<std::size_t>(a_full_.nonZeros()) * (sizeof(double) + sizeof(int)) +
-         (interior_.size() + to_interior_.size()) * sizeof(int);
+         (interior_.size() + to_interior_.size() + held_.size() + free_.size() + to_free_.size()) *
+             sizeof(int);
 }
 
 namespace {

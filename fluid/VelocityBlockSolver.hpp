@@ -91,15 +91,31 @@ class VelocityBlockSolver {
   /// Relative tolerance of the multigrid solves.
   double tolerance() const { return tol_; }
 
-  /// Solves A_II x_c = rhs_c in place for the two components c = x, y (interior vectors).
+  /// Held unknowns (the fluid inside bodies of prescribed motion, FluidSolver::set_held_velocity):
+  /// `held` per mesh node, 1 for an unknown of the block (not a wall node) whose value the
+  /// solves keep: they solve A_FF x_F = b_F - A_FH x_H on the free unknowns F, x_H given (the
+  /// entries of the solution vector on entry, 0 without one) and left unchanged. The structured
+  /// path masks its iteration (VelocityMultigrid::set_held: O(held) work, nothing rebuilt, so a
+  /// moving body costs no factorisation); Cholesky and PETSc factor / build A_FF again. Returns
+  /// true if it built a factor. Throws std::invalid_argument for a held wall node.
+  bool set_held(const std::vector<char>& held);
+  /// The held unknowns (interior indices, ascending).
+  const std::vector<int>& held() const { return held_; }
+  /// Sets the held entries of the interior vector x from the full vector `full` (x is made of
+  /// size n_interior(), zero, if it is not); nothing without held unknowns.
+  void hold(const Eigen::VectorXd& full, Eigen::VectorXd& x) const;
+
+  /// Solves A_II x_c = rhs_c in place for the two components c = x, y (interior vectors; held
+  /// unknowns 0).
   void solve_interior(Eigen::VectorXd& rx, Eigen::VectorXd& ry) const;
   /// Solves A_II (x, y) = (bx, by) (interior vectors); x, y hold an initial guess on entry if
-  /// they have size n_interior() (multigrid only). `tol`: relative residual for multigrid
-  /// (Cholesky is exact and ignores it).
+  /// they have size n_interior() (iterative paths; all paths read the held values there).
+  /// `tol`: relative residual for the iterative paths (Cholesky is exact and ignores it).
   void solve_interior(const Eigen::VectorXd& bx, const Eigen::VectorXd& by, Eigen::VectorXd& x,
                       Eigen::VectorXd& y, double tol) const;
-  /// Full solve: rows of interior nodes A u = f, u = u_D at Dirichlet nodes (u_D read only there).
-  /// With multigrid, ux and uy on entry (if of size n_nodes()) are the initial guess.
+  /// Full solve: rows of interior nodes A u = f, u = u_D at Dirichlet nodes (u_D read only there)
+  /// and at held nodes (set_held). With an iterative path, ux and uy on entry (if of size
+  /// n_nodes()) are the initial guess.
   void solve_full(const Eigen::VectorXd& fx, const Eigen::VectorXd& fy, const Eigen::VectorXd& udx,
                   const Eigen::VectorXd& udy, Eigen::VectorXd& ux, Eigen::VectorXd& uy) const;
 
@@ -122,7 +138,18 @@ class VelocityBlockSolver {
   FluidOperators::Matrix a_id_;  // n_I x n_D coupling of interior rows to Dirichlet columns
   std::unique_ptr<VelocityMultigrid> mg_;
   std::unique_ptr<PetscVelocityBlock> petsc_;
+  bool petsc_wanted_ = false;  // the PETSc method (petsc_ is rebuilt by factor())
+  bool petsc_jacobi_ = false;  // its preconditioner: the diagonal (else algebraic multigrid)
+  std::vector<int> held_;      // held unknowns (interior indices; set_held)
+  std::vector<int> free_;      // free interior indices (empty: no held unknowns)
+  std::vector<int> to_free_;   // interior index -> free index, -1 held (empty: none held)
   mutable std::array<long long, 2> mg_iterations_{0, 0};
+  /// Factors (Cholesky) or builds (PETSc) A_FF.
+  void factor();
+  /// b_F - A_FH x_H on the free unknowns (b itself without held unknowns).
+  Eigen::VectorXd free_rhs(const Eigen::VectorXd& b, const Eigen::VectorXd& x) const;
+  /// x_F = f, x_H kept (0 if x is not of size n_interior()).
+  void scatter_free(const Eigen::VectorXd& f, Eigen::VectorXd& x) const;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
 };
 

@@ -444,19 +444,28 @@ void VelocityMultigrid::vcycle(Workspace& w, int level, Eigen::VectorXf& b) cons
   const Level& l = levels_[lv];
   Eigen::VectorXf& x = w.x[lv];
   Eigen::VectorXf& t = w.t[lv];
+  // Held unknowns (set_held) are zero in b, in every correction and residual of each level.
+  auto mask = [&l](Eigen::VectorXf& v) {
+    for (int k : l.held) v[k] = 0.0f;
+  };
   if (level + 1 == n_levels()) {
     Eigen::VectorXd rc(static_cast<Eigen::Index>(coarse_interior_.size()));
     for (std::size_t k = 0; k < coarse_interior_.size(); ++k) rc[k] = b[coarse_interior_[k]];
     rc = coarse_llt_.solve(rc);
     for (std::size_t k = 0; k < coarse_interior_.size(); ++k)
       x[coarse_interior_[k]] = static_cast<float>(rc[k]);
+    mask(x);
     return;
   }
   first_sweep(l, b, x, t);
+  mask(t);
   restrict_to(l, t, levels_[lv + 1], w.b[lv + 1]);
+  for (int k : levels_[lv + 1].held) w.b[lv + 1][k] = 0.0f;
   vcycle(w, level + 1, w.b[lv + 1]);
   prolong_add(levels_[lv + 1], w.x[lv + 1], l, x);
+  mask(x);
   jacobi(l, x, b, t);
+  mask(t);
   x.swap(t);
 }
 
@@ -474,18 +483,43 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
   // Padded b (in w.b[0] as the V-cycle input later: keep b in q first).
   q.setZero();
   for (Eigen::Index k = 0; k < n_i; ++k) q[interior_[k]] = bi[k];
-  const double b_norm = std::sqrt(dot(q, q));
   u.setZero();
   if (xi.size() == n_i) {
     for (Eigen::Index k = 0; k < n_i; ++k) u[interior_[k]] = xi[k];
   } else {
-    xi.resize(n_i);
+    xi.setZero(n_i);
   }
+  // Held nodes (set_held): the solve is A_FF x_F = b_F - A_FH x_H. Their values are lifted
+  // into b (one residual pass, only if one is not zero) and their entries of u, b and every
+  // residual stay 0, so the directions and corrections vanish there (masked iteration).
+  bool lift = false;
+  for (int k : held_) {
+    q[k] = 0.0;
+    lift = lift || u[k] != 0.0;
+  }
+  if (lift) {
+    p.setZero();
+    for (int k : held_) std::swap(p[k], u[k]);
+    residual(l, p, q, r);  // b_F - A_FH x_H (p: the held values only)
+    q.swap(r);
+    for (int k : held_) q[k] = 0.0;
+  }
+  const double b_norm = std::sqrt(dot(q, q));
+  // The held values back into x (xi keeps them: its entries at held nodes are not changed).
+  auto finish = [&](int iterations) {
+    std::vector<double> kept;
+    kept.reserve(held_interior_.size());
+    for (int k : held_interior_) kept.push_back(xi[k]);
+    for (Eigen::Index k = 0; k < n_i; ++k) xi[k] = u[interior_[k]];
+    for (std::size_t k = 0; k < held_interior_.size(); ++k) xi[held_interior_[k]] = kept[k];
+    return iterations;
+  };
   if (b_norm == 0.0) {
-    xi.setZero();
-    return 0;
+    u.setZero();
+    return finish(0);
   }
   residual(l, u, q, r);  // r = b - A u (boundary entries 0)
+  for (int k : held_) r[k] = 0.0;
   double r_norm = std::sqrt(dot(r, r));
   if (diagonal_only_) {
     // CG; the diagonal is a constant, so the preconditioned iteration is plain CG (Hestenes &
@@ -501,6 +535,7 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
         throw not_converged("CG", it, r_norm / b_norm, tol);
       }
       const double pq = direction_apply_dot(l, r, beta, p, q);  // p = r + beta p; q = A p
+      for (int k : held_) q[k] = 0.0;  // p is 0 there (r is), so p.q is unchanged
       if (!(pq > 0.0)) {
         throw FluidFailure(
             "velocity block (Eqs. 28/29): CG breakdown (p.Ap = " + std::to_string(pq) + ")");
@@ -529,8 +564,7 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
       r_norm = std::sqrt(rr);
       ++it;
     }
-    for (Eigen::Index k = 0; k < n_i; ++k) xi[k] = u[interior_[k]];
-    return it;
+    return finish(it);
   }
   int it = 0;
   double rz = 0.0;
@@ -546,6 +580,7 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
     const double* __restrict rr = r.data();
     for (Eigen::Index k = 0; k < m; ++k) rf[k] = static_cast<float>(rr[k]);
     vcycle(w, 0, w.b[0]);
+    for (int k : held_) w.x[0][k] = 0.0f;  // Z V Z: SPD on the free nodes
     const float* __restrict z = w.x[0].data();
     double* __restrict pp = p.data();
     const double* __restrict qq0 = q.data();
@@ -559,6 +594,7 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
     for (Eigen::Index k = 0; k < m; ++k) pp[k] = z[k] + beta * pp[k];
     rz = rz_new;
     const double pq = apply_dot(l, p, q);
+    for (int k : held_) q[k] = 0.0;
     if (!(pq > 0.0) || !(rz > 0.0)) {
       throw FluidFailure("velocity block (Eqs. 28/29): multigrid-CG breakdown (p.Ap = " +
                          std::to_string(pq) + ", r.z = " + std::to_string(rz) + ")");
@@ -577,12 +613,35 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
     r_norm = std::sqrt(rr2.sum(0));
     ++it;
   }
-  for (Eigen::Index k = 0; k < n_i; ++k) xi[k] = u[interior_[k]];
-  return it;
+  return finish(it);
+}
+
+void VelocityMultigrid::set_held(const std::vector<int>& interior_indices) {
+  held_interior_ = interior_indices;
+  held_.clear();
+  held_.reserve(interior_indices.size());
+  for (int k : interior_indices) held_.push_back(interior_[static_cast<std::size_t>(k)]);
+  // The hole on each level: a coarse unknown is held where its fine twin (2I, 2J) is, so the
+  // smoothing and the residuals of every level see it (a rediscretised hole, not Galerkin).
+  for (Level& l : levels_) l.held.clear();
+  if (levels_.empty() || diagonal_only_) return;
+  levels_.front().held = held_;
+  for (std::size_t lv = 0; lv + 1 < levels_.size(); ++lv) {
+    const Level& f = levels_[lv];
+    Level& c = levels_[lv + 1];
+    for (int k : f.held) {
+      const int i = k % f.s - f.ox, j = k / f.s - f.oy;  // node (i, j) of the fine level
+      if (i % 2 || j % 2) continue;
+      const int ic = i / 2, jc = j / 2;
+      const bool unknown_x = c.px ? ic < c.nx : ic >= 1 && ic < c.nx;
+      const bool unknown_y = c.py ? jc < c.ny : jc >= 1 && jc < c.ny;
+      if (unknown_x && unknown_y) c.held.push_back(c.index(ic, jc));
+    }
+  }
 }
 
 std::size_t VelocityMultigrid::memory_bytes() const {
-  std::size_t b = sizeof(int) * (interior_.size() + coarse_interior_.size());
+  std::size_t b = sizeof(int) * (interior_.size() + coarse_interior_.size() + 2 * held_.size());
   for (const Workspace& w : work_) {
     for (const auto* vs : {&w.x, &w.b, &w.t})
       for (const Eigen::VectorXf& v : *vs) b += sizeof(float) * static_cast<std::size_t>(v.size());

@@ -79,6 +79,16 @@ class VelocityMultigrid {
   /// Throws FluidFailure if it does not reach tol within max_iterations or breaks down.
   int solve(int c, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tol,
             int max_iterations) const;
+  /// Holds the interior unknowns `interior_indices` (sorted, distinct) at the values their
+  /// entries of x have on entry to each solve (0 without an initial guess): the solve is then
+  /// A_FF x_F = b_F - A_FH x_H on the free unknowns F (b's held entries are ignored), by the
+  /// same iteration masked (the residual, the directions and the preconditioned residual are
+  /// zeroed at the held unknowns, O(held) per iteration; the preconditioner Z V Z is SPD on
+  /// the free unknowns). No hierarchy is built again: each coarse level holds the unknowns
+  /// whose fine twin is held (its smoothing and residuals masked the same way; the coarsest
+  /// direct solve is not, its result is masked). Diagonal CG loses nothing: the eigenvalues of
+  /// a principal submatrix lie within those of the block. Empty: no held unknowns.
+  void set_held(const std::vector<int>& interior_indices);
   std::size_t memory_bytes() const;
 
  private:
@@ -97,6 +107,7 @@ class VelocityMultigrid {
     std::array<double, 7> c{};
     std::array<float, 7> cf{};  // single-precision copy for the V-cycle
     double inv_diag = 0.0;
+    std::vector<int> held;  ///< padded indices of the held unknowns on this level (set_held)
   };
   /// Per-component scratch vectors (padded, per level) and the PCG vectors of the fine level.
   struct Workspace {
@@ -132,7 +143,9 @@ class VelocityMultigrid {
   /// z = V(b) into w.x[level]; b must not alias w.x/w.t of that level.
   void vcycle(Workspace& w, int level, Eigen::VectorXf& b) const;
 
-  std::vector<int> interior_;  // fine interior index -> padded (node) index
+  std::vector<int> interior_;       // fine interior index -> padded (node) index
+  std::vector<int> held_;           // padded indices of the held unknowns (set_held)
+  std::vector<int> held_interior_;  // their interior indices
   std::vector<Level> levels_;
   std::vector<int> coarse_interior_;  // coarsest interior index -> padded index
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>

@@ -461,6 +461,91 @@ TEST(VelocityBlock, PetscMatchesCholeskyToSolverTolerance) {
     }
 }
 
+TEST(VelocityBlock, HeldUnknownsAreKeptOnEveryPath) {
+  // Held unknowns (VelocityBlockSolver::set_held: the fluid inside a body of prescribed
+  // motion) on every path, walled and x-periodic, mass-dominated (diagonal CG) and viscous
+  // (multigrid-CG): the held values are kept exactly, the free rows meet A_FF x_F = b_F -
+  // A_FH x_H to the tolerance, every path gives Cholesky's answer, and on the structured path
+  // moving the hole builds nothing (the mask moves).
+  using Method = VelocityBlockSolver::Method;
+  for (const bool px : {false, true}) {
+    const StructuredMesh v(1.0, 1.0, 1.0 / 48, {px, false}), p(1.0, 1.0, 1.0 / 24, {px, false});
+    const FluidOperators ops(v, p);
+    std::vector<char> dirichlet(static_cast<std::size_t>(v.n_nodes()), 0);
+    for (int n = 0; n < v.n_nodes(); ++n) dirichlet[static_cast<std::size_t>(n)] = v.on_boundary(n);
+    for (const double c_visc : {0.005, 1.0}) {
+      VelocityBlockSolver chol(ops, dirichlet, 100.0, c_visc, Method::cholesky, 1e-12);
+      VelocityBlockSolver mg(ops, dirichlet, 100.0, c_visc, Method::structured, 1e-12, 6.0);
+      VelocityBlockSolver petsc(ops, dirichlet, 100.0, c_visc, Method::petsc, 1e-12, 6.0);
+      ASSERT_TRUE(mg.uses_multigrid());
+      EXPECT_EQ(mg.uses_diagonal_cg(), c_visc < 0.1);
+      {  // the iterations without a hole, for comparison
+        const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(mg.n_interior(), -1.0, 2.0);
+        Eigen::VectorXd x, y;
+        mg.solve_interior(b, -b, x, y, 1e-12);
+        std::printf("periodic %d c_visc %.3f, no hole: %s iterations %lld\n", px, c_visc,
+                    mg.uses_diagonal_cg() ? "diag-CG" : "mg-CG", mg.multigrid_iterations());
+      }
+      for (const double cx : {0.4, 0.97}) {  // the second disk straddles the (periodic) side
+        std::vector<char> held(static_cast<std::size_t>(v.n_nodes()), 0);
+        Eigen::VectorXd values = Eigen::VectorXd::Zero(v.n_nodes());
+        int n_held = 0;
+        for (int n = 0; n < v.n_nodes(); ++n) {
+          const auto xy = v.node_coordinates(n);
+          double dx = xy[0] - cx;
+          if (px) dx -= std::round(dx);
+          if (dirichlet[static_cast<std::size_t>(n)] || std::hypot(dx, xy[1] - 0.55) >= 0.2)
+            continue;
+          held[static_cast<std::size_t>(n)] = 1;
+          values[n] = 1.0 - 2.0 * (xy[1] - 0.55);  // a rigid motion's x-component
+          ++n_held;
+        }
+        EXPECT_TRUE(chol.set_held(held));
+        EXPECT_FALSE(mg.set_held(held));
+        EXPECT_TRUE(petsc.set_held(held));
+        const Eigen::VectorXd bx = Eigen::VectorXd::LinSpaced(chol.n_interior(), -1.0, 2.0);
+        const Eigen::VectorXd by = -bx;
+        Eigen::VectorXd ref_x, ref_y;
+        chol.hold(values, ref_x);
+        chol.hold(-values, ref_y);
+        chol.solve_interior(bx, by, ref_x, ref_y, 1e-12);
+        for (const VelocityBlockSolver* s : {&chol, &mg, &petsc}) {
+          const long long it0 = s->multigrid_iterations();
+          Eigen::VectorXd x, y;
+          s->hold(values, x);
+          s->hold(-values, y);
+          s->solve_interior(bx, by, x, y, 1e-12);
+          double kept = 0.0;
+          for (int k : s->held())
+            kept = std::max({kept, std::abs(x[k] - values[s->interior_nodes()[k]]),
+                             std::abs(y[k] + values[s->interior_nodes()[k]])});
+          Eigen::VectorXd full = Eigen::VectorXd::Zero(s->n_nodes());
+          s->extend(x, full);
+          Eigen::VectorXd r = s->restrict(Eigen::VectorXd(s->full_matrix() * full)) - bx;
+          for (int k : s->held()) r[k] = 0.0;
+          const double dx = (x - ref_x).cwiseAbs().maxCoeff() / ref_x.cwiseAbs().maxCoeff();
+          std::printf(
+              "periodic %d c_visc %.3f disk at %.2f (%d held) %s: kept %.1e, free residual "
+              "%.1e, against Cholesky %.1e, iterations %lld\n",
+              px, c_visc, cx, n_held,
+              s == &chol ? "cholesky"
+              : s == &mg ? (mg.uses_diagonal_cg() ? "diag-CG" : "mg-CG")
+                         : "petsc",
+              kept, r.norm() / bx.norm(), dx, s->multigrid_iterations() - it0);
+          EXPECT_GE(n_held, 150);  // pi r^2 / h^2 = 290 nodes, 162 where a wall cuts the disk
+          EXPECT_EQ(kept, 0.0);
+          EXPECT_LT(r.norm(), 1e-10 * bx.norm());
+          EXPECT_LT(dx, 1e-9);
+        }
+      }
+      // No held unknowns again: the plain solve.
+      const std::vector<char> none(static_cast<std::size_t>(v.n_nodes()), 0);
+      mg.set_held(none);
+      EXPECT_TRUE(mg.held().empty());
+    }
+  }
+}
+
 TEST(VelocityBlock, PetscPreconditionerFollowsTheConditionBound) {
   // The diagonal for a mass-dominated block (as the structured path), algebraic multigrid for a
   // viscous one.
