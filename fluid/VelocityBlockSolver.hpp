@@ -12,7 +12,8 @@
 ///    meshes, matrix-free (VelocityMultigrid): h-independent iteration count, O(N) work and
 ///    memory, solves to a relative residual `tol` from an initial guess (3-8 iterations per
 ///    solve, each ~8 bandwidth-bound passes over the fine vectors; bench/fluid). Needs a uniform
-///    mesh with every boundary node Dirichlet.
+///    mesh with Dirichlet nodes on the walls only; with a do-nothing (outflow) side, whose nodes
+///    are unknowns, only CG with the diagonal (below) applies.
 ///  - "auto": the structured path when it applies, c_mass > 0 and n_interior >=
 ///    multigrid_min_nodes (below that the Cholesky factor is small and cheap); else Cholesky.
 ///    On the structured path a block whose condition bound is at most cg_max_condition (a

@@ -183,14 +183,15 @@ std::unique_ptr<VelocityMultigrid> VelocityMultigrid::try_build(const FluidOpera
   std::unique_ptr<VelocityMultigrid> mg(new VelocityMultigrid());
   const Level fine = make_level(nx, ny, px, py);
   std::vector<int> interior_nodes;
+  std::vector<int> free_boundary;  // boundary nodes that are unknowns (outflow sides)
   for (int node = 0; node < n; ++node) {
     const int i = node % grid.columns;
     const int j = node / grid.columns;
     const bool boundary = (!px && (i == 0 || i == nx)) || (!py && (j == 0 || j == ny));
-    if (boundary != (dirichlet[node] != 0)) return nullptr;  // walls exactly the Dirichlet set
-    if (boundary) continue;
-    interior_nodes.push_back(node);
+    if (!boundary && dirichlet[node]) return nullptr;  // Dirichlet nodes only on the walls
+    if (dirichlet[node]) continue;
     mg->interior_.push_back(fine.index(i, j));
+    (boundary ? free_boundary : interior_nodes).push_back(node);
   }
   if (interior_nodes.empty()) return nullptr;
   std::array<double, 7> cm{};
@@ -206,6 +207,32 @@ std::unique_ptr<VelocityMultigrid> VelocityMultigrid::try_build(const FluidOpera
     for (int k = 0; k < 7; ++k) c[k] = c_mass * cm[k] + c_visc * ck[k];
     mg->condition_ = condition_bound(c);
     mg->diagonal_only_ = mg->condition_ <= cg_max_condition;
+  }
+  // Boundary unknowns (the do-nothing sides' nodes): their rows, read from M and K, are applied
+  // apart from the stencil; on the CG-with-the-diagonal path only (the hierarchy has none).
+  if (!free_boundary.empty()) {
+    if (!mg->diagonal_only_) return nullptr;
+    for (int node : free_boundary) {
+      BoundaryRow row;
+      row.k = fine.index(node % grid.columns, node / grid.columns);
+      for (const auto* m : {&ops.mass(), &ops.stiffness()}) {
+        const double w = m == &ops.mass() ? c_mass : c_visc;
+        for (FluidOperators::Matrix::InnerIterator it(*m, node); it; ++it) {
+          const int col = static_cast<int>(it.col());
+          if (dirichlet[static_cast<std::size_t>(col)]) continue;  // zero in the vectors
+          const int kc = fine.index(col % grid.columns, col / grid.columns);
+          int e = 0;
+          while (e < row.n && row.col[static_cast<std::size_t>(e)] != kc) ++e;
+          if (e == row.n) {
+            if (row.n == static_cast<int>(row.col.size())) return nullptr;  // not a 7-point row
+            row.col[static_cast<std::size_t>(row.n)] = kc;
+            row.val[static_cast<std::size_t>(row.n++)] = 0.0;
+          }
+          row.val[static_cast<std::size_t>(e)] += w * it.value();
+        }
+      }
+      mg->boundary_rows_.push_back(row);
+    }
   }
   // Levels: Galerkin coarse stencils = rediscretised ones, mass x 4 per coarsening (header).
   double mass_scale = 1.0;
@@ -333,7 +360,8 @@ void VelocityMultigrid::stencil_row(const Level& l, const double* __restrict x,
   }
 }
 
-double VelocityMultigrid::apply_dot(const Level& l, Eigen::VectorXd& xv, Eigen::VectorXd& yv) {
+double VelocityMultigrid::apply_dot(const Level& l, Eigen::VectorXd& xv,
+                                    Eigen::VectorXd& yv) const {
   // y = A x and x . y in one pass.
   fill_ghosts(l, xv);
   const int s = l.s;
@@ -345,12 +373,24 @@ double VelocityMultigrid::apply_dot(const Level& l, Eigen::VectorXd& xv, Eigen::
     stencil_row(l, x, y, j);
     d.add(x, y, j * s + 1, j * s + l.i_hi + 1);
   }
-  return d.sum(0);
+  return d.sum(0) + boundary_apply_dot(x, y);
+}
+
+double VelocityMultigrid::boundary_apply_dot(const double* x, double* y) const {
+  double d = 0.0;
+  for (const BoundaryRow& b : boundary_rows_) {
+    double v = 0.0;
+    for (int e = 0; e < b.n; ++e)
+      v += b.val[static_cast<std::size_t>(e)] * x[b.col[static_cast<std::size_t>(e)]];
+    y[b.k] = v;
+    d += x[b.k] * v;
+  }
+  return d;
 }
 
 double VelocityMultigrid::direction_apply_dot(const Level& l, const Eigen::VectorXd& rv,
                                               double beta, Eigen::VectorXd& pv,
-                                              Eigen::VectorXd& qv) {
+                                              Eigen::VectorXd& qv) const {
   // p = r + beta p (beta < 0: p = r), then q = A p and p . q. With walls in one pass: p is
   // updated one row ahead of the stencil, which reads rows j - 1, j, j + 1 (the boundary rows
   // and columns stay zero). Periodic: two passes (the ghosts need the whole updated vector).
@@ -364,7 +404,7 @@ double VelocityMultigrid::direction_apply_dot(const Level& l, const Eigen::Vecto
       for (Eigen::Index k = begin; k < end; ++k) p[k] = r[k] + beta * p[k];
     }
   };
-  if (l.px || l.py) {
+  if (l.px || l.py || !boundary_rows_.empty()) {
     update(0, pv.size());
     return apply_dot(l, pv, qv);
   }
@@ -380,7 +420,7 @@ double VelocityMultigrid::direction_apply_dot(const Level& l, const Eigen::Vecto
 }
 
 void VelocityMultigrid::residual(const Level& l, Eigen::VectorXd& xv, const Eigen::VectorXd& bv,
-                                 Eigen::VectorXd& rv) {
+                                 Eigen::VectorXd& rv) const {
   fill_ghosts(l, xv);
   const int s = l.s;
   const double* __restrict x = xv.data();
@@ -394,6 +434,9 @@ void VelocityMultigrid::residual(const Level& l, Eigen::VectorXd& xv, const Eige
                      c[4] * x[k + s] + c[5] * x[k - s - 1] + c[6] * x[k + s + 1]);
     }
   }
+  if (boundary_rows_.empty() || &l != &levels_.front()) return;
+  boundary_apply_dot(x, r);  // r = A x at the boundary rows, then b - A x
+  for (const BoundaryRow& e : boundary_rows_) r[e.k] = b[e.k] - r[e.k];
 }
 
 void VelocityMultigrid::restrict_to(const Level& fine, Eigen::VectorXf& rf, const Level& coarse,

@@ -40,6 +40,12 @@
 ///    at a rate (sqrt(k) - 1) / (sqrt(k) + 1) per iteration. At k = 4 (Case A's block) it takes
 ///    1.9x the multigrid iterations for 0.8x the time (bench_fluid solvers); the iterations grow
 ///    like sqrt(k), so the two break even near k = 6, the default threshold.
+///  - Open sides: the nodes of a do-nothing (outflow) side are unknowns whose rows are not the
+///    stencil; they are kept as a list of rows read from M and K and applied after the stencil
+///    (BoundaryRow), on the CG-with-the-diagonal path only (the hierarchy has no coarse rows
+///    for them: a viscous block with an open side is refused and factored by the caller). Their
+///    diagonal differs from the stencil's, so the iteration is CG on A, not exactly PCG with
+///    the diagonal; the condition bound ignores them.
 /// Vectors inside are padded to all mesh nodes (zero at the Dirichlet nodes), so the stencil
 /// needs no boundary test. Two independent workspaces let the two velocity components run in
 /// parallel (one thread each); each solve is serial, so results do not depend on thread count.
@@ -59,7 +65,9 @@ namespace dlm::fluid {
 class VelocityMultigrid {
  public:
   /// Builds the hierarchy, or returns null if the mesh is not a uniform structured grid with
-  /// exactly its boundary nodes Dirichlet, or if it cannot be coarsened at least once.
+  /// Dirichlet nodes on its walls only, if it cannot be coarsened at least once, or if a
+  /// boundary node is an unknown (an outflow side) and the block is not solved by CG with the
+  /// diagonal.
   /// c_mass >= 0, c_visc >= 0, not both zero (checked by the caller).
   /// cg_max_condition: if the block's condition bound (condition()) is at most this, no
   /// hierarchy is built and the solves are CG with the diagonal (0: always multigrid).
@@ -129,13 +137,15 @@ class VelocityMultigrid {
                           Eigen::VectorXf& r);
   /// y = A x on the unknowns of padded row j (x's ghosts filled by the caller).
   static void stencil_row(const Level& l, const double* x, double* y, int j);
-  /// y = A x, returns x . y.
-  static double apply_dot(const Level& l, Eigen::VectorXd& x, Eigen::VectorXd& y);
+  /// y = A x, returns x . y (the boundary rows included on the fine level).
+  double apply_dot(const Level& l, Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   /// p = r + beta p (beta < 0: p = r), y = A p; returns p . q (fused with walls).
-  static double direction_apply_dot(const Level& l, const Eigen::VectorXd& r, double beta,
-                                    Eigen::VectorXd& p, Eigen::VectorXd& q);
-  static void residual(const Level& l, Eigen::VectorXd& x, const Eigen::VectorXd& b,
-                       Eigen::VectorXd& r);
+  double direction_apply_dot(const Level& l, const Eigen::VectorXd& r, double beta,
+                             Eigen::VectorXd& p, Eigen::VectorXd& q) const;
+  void residual(const Level& l, Eigen::VectorXd& x, const Eigen::VectorXd& b,
+                Eigen::VectorXd& r) const;
+  /// y = A x at the boundary rows only (padded fine vectors); returns their part of x . y.
+  double boundary_apply_dot(const double* x, double* y) const;
   static void restrict_to(const Level& fine, Eigen::VectorXf& rf, const Level& coarse,
                           Eigen::VectorXf& rc);
   static void prolong_add(const Level& coarse, Eigen::VectorXf& xc, const Level& fine,
@@ -143,9 +153,18 @@ class VelocityMultigrid {
   /// z = V(b) into w.x[level]; b must not alias w.x/w.t of that level.
   void vcycle(Workspace& w, int level, Eigen::VectorXf& b) const;
 
-  std::vector<int> interior_;       // fine interior index -> padded (node) index
-  std::vector<int> held_;           // padded indices of the held unknowns (set_held)
-  std::vector<int> held_interior_;  // their interior indices
+  /// The row of a boundary unknown (a node of a do-nothing side): padded index k, its non-zeros
+  /// (padded columns, values of c_mass M + c_visc K; Dirichlet columns left out).
+  struct BoundaryRow {
+    int k = 0;
+    int n = 0;
+    std::array<int, 7> col{};
+    std::array<double, 7> val{};
+  };
+  std::vector<BoundaryRow> boundary_rows_;  // empty unless a side is open (diagonal CG only)
+  std::vector<int> interior_;               // fine interior index -> padded (node) index
+  std::vector<int> held_;                   // padded indices of the held unknowns (set_held)
+  std::vector<int> held_interior_;          // their interior indices
   std::vector<Level> levels_;
   std::vector<int> coarse_interior_;  // coarsest interior index -> padded index
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>

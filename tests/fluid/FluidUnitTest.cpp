@@ -546,6 +546,63 @@ TEST(VelocityBlock, HeldUnknownsAreKeptOnEveryPath) {
   }
 }
 
+TEST(VelocityBlock, OutflowSideOnTheDiagonalCgPath) {
+  // A do-nothing (outflow) side's nodes are unknowns with rows of their own: the structured
+  // path applies them apart from the stencil (CG with the diagonal only; a viscous block falls
+  // back to Cholesky). Against Cholesky on the same block, with and without held unknowns next
+  // to the open side, walled and x-periodic with an open top.
+  using Method = VelocityBlockSolver::Method;
+  for (const bool px : {false, true}) {
+    const StructuredMesh v(2.0, 1.0, 1.0 / 32, {px, false}), p(2.0, 1.0, 1.0 / 16, {px, false});
+    const FluidOperators ops(v, p);
+    std::vector<char> dirichlet(static_cast<std::size_t>(v.n_nodes()), 0);
+    int open = 0;
+    for (int n = 0; n < v.n_nodes(); ++n) {
+      const auto f = v.boundary_flags(n);
+      const bool outflow = px ? f == StructuredMesh::top_flag : f == StructuredMesh::right_flag;
+      dirichlet[static_cast<std::size_t>(n)] = f != 0 && !outflow;
+      open += f != 0 && outflow;
+    }
+    EXPECT_EQ(open, px ? 64 : 31);
+    VelocityBlockSolver viscous(ops, dirichlet, 100.0, 1.0, Method::structured, 1e-12, 6.0);
+    EXPECT_FALSE(viscous.uses_multigrid());  // no hierarchy with open sides
+    VelocityBlockSolver chol(ops, dirichlet, 100.0, 0.005, Method::cholesky, 1e-12);
+    VelocityBlockSolver cg(ops, dirichlet, 100.0, 0.005, Method::structured, 1e-12, 6.0);
+    ASSERT_TRUE(cg.uses_multigrid() && cg.uses_diagonal_cg());
+    for (const bool hole : {false, true}) {
+      std::vector<char> held(static_cast<std::size_t>(v.n_nodes()), 0);
+      Eigen::VectorXd values = Eigen::VectorXd::Zero(v.n_nodes());
+      if (hole)
+        for (int n = 0; n < v.n_nodes(); ++n) {
+          const auto xy = v.node_coordinates(n);
+          if (!dirichlet[static_cast<std::size_t>(n)] &&
+              std::hypot(xy[0] - (px ? 1.0 : 1.85), xy[1] - (px ? 0.85 : 0.5)) < 0.2) {
+            held[static_cast<std::size_t>(n)] = 1;
+            values[n] = 0.5;
+          }
+        }
+      chol.set_held(held);
+      cg.set_held(held);
+      const Eigen::VectorXd bx = Eigen::VectorXd::LinSpaced(chol.n_interior(), -1.0, 2.0);
+      const Eigen::VectorXd by = bx.cwiseProduct(bx);
+      Eigen::VectorXd rx, ry, x, y;
+      chol.hold(values, rx);
+      chol.hold(values, ry);
+      chol.solve_interior(bx, by, rx, ry, 1e-12);
+      cg.hold(values, x);
+      cg.hold(values, y);
+      const long long it0 = cg.multigrid_iterations();
+      cg.solve_interior(bx, by, x, y, 1e-12);
+      const double d = std::max((x - rx).cwiseAbs().maxCoeff() / rx.cwiseAbs().maxCoeff(),
+                                (y - ry).cwiseAbs().maxCoeff() / ry.cwiseAbs().maxCoeff());
+      std::printf("%s open side, hole %d: diagonal CG against Cholesky %.1e (%lld iterations)\n",
+                  px ? "x-periodic, top" : "walled, right", hole, d,
+                  cg.multigrid_iterations() - it0);
+      EXPECT_LT(d, 1e-9);
+    }
+  }
+}
+
 TEST(VelocityBlock, PetscPreconditionerFollowsTheConditionBound) {
   // The diagonal for a mass-dominated block (as the structured path), algebraic multigrid for a
   // viscous one.
