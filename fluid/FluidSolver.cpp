@@ -308,6 +308,7 @@ void FluidSolver::advect_velocity() {
   Eigen::VectorXd tx;
   Eigen::VectorXd ty;
   advection_->transport(ux_, uy_, dt_, tx, ty);
+  keep_periodic_momentum(ux_, uy_, tx, ty);
   if (options_.beta > 0.0) {
     // Eq. 29, implicit viscous part: ((rho/dt) M + beta eta K) u^{n+2/3} = (rho/dt) M u~.
     const double c = options_.density / dt_;
@@ -342,6 +343,32 @@ void FluidSolver::advect_velocity() {
       held_fy_[node] += c * m[node] * (held_y_[static_cast<Eigen::Index>(k)] - uy_[node]);
     }
     impose_held();
+  }
+}
+
+void FluidSolver::keep_periodic_momentum(const Eigen::VectorXd& bx, const Eigen::VectorXd& by,
+                                         Eigen::VectorXd& tx, Eigen::VectorXd& ty) const {
+  // Along a periodic direction transport conserves the momentum component: no flux through
+  // the seam and none through a wall (u . n = 0). The semi-Lagrangian interpolation does not;
+  // its deficit over the nodes it sets (not walls, not held) is added back uniformly there, a
+  // global conservation fixer (Priestley 1993, Mon. Wea. Rev. 121; the local error is left).
+  const auto [px, py] = ops_->periodicity();
+  if (!px && !py) return;
+  const Eigen::VectorXd& m = ops_->lumped_mass();
+  double mass = 0.0, dx = 0.0, dy = 0.0;
+  for (int n = 0; n < mesh_.n_nodes(); ++n) {
+    if (dirichlet_[static_cast<std::size_t>(n)] || held_mask_[static_cast<std::size_t>(n)])
+      continue;
+    mass += m[n];
+    dx += m[n] * (bx[n] - tx[n]);
+    dy += m[n] * (by[n] - ty[n]);
+  }
+  if (!(mass > 0.0)) return;
+  for (int n = 0; n < mesh_.n_nodes(); ++n) {
+    if (dirichlet_[static_cast<std::size_t>(n)] || held_mask_[static_cast<std::size_t>(n)])
+      continue;
+    if (px) tx[n] += dx / mass;
+    if (py) ty[n] += dy / mass;
   }
 }
 

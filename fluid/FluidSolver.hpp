@@ -187,6 +187,10 @@ class FluidSolver {
   /// The Dirichlet data of the velocity solves: the wall data, with the held values if any.
   const Eigen::VectorXd& boundary_x() const { return held_.empty() ? wall_x_ : bc_x_; }
   const Eigen::VectorXd& boundary_y() const { return held_.empty() ? wall_y_ : bc_y_; }
+  /// Along each periodic direction, adds the transport's momentum deficit (b -> t) back to the
+  /// free nodes uniformly (a global fixer; FluidSolver.cpp).
+  void keep_periodic_momentum(const Eigen::VectorXd& bx, const Eigen::VectorXd& by,
+                              Eigen::VectorXd& tx, Eigen::VectorXd& ty) const;
   /// Gives the velocity blocks the held set held_mask_ (it changed).
   void hold_in_velocity_blocks();
   void update_wall_data(double t);

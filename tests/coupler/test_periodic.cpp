@@ -154,15 +154,17 @@ double periodic_box_drift(bool heavy) {
 TEST(Periodic, MomentumOfADoublyPeriodicBoxWithCollidingBodies) {
   // Without walls and body forces the total momentum has no source. The Stokes sub-step keeps
   // it to round-off (fluid test PeriodicBox.StokesSubStepConservesMomentum), the multiplier's
-  // net force is zero on a density-matched body (D[lambda]:D[v] vanishes for rigid v) and
-  // collision forces are pairwise opposite; what is not conservative: the characteristics
-  // sub-step (semi-Lagrangian interpolation), the first step (the initial rigid motion set at
-  // the nodes inside each body, whose lumped momentum is not the body's), and for bodies
-  // heavier than the fluid the excess inertia of Eq. 30, whose U^n is recovered on the moved
-  // particle mesh (Eq. 24). So this is not round-off conservation: the bounds, 2 % and 5 % of
-  // the momentum over the run, are regression guards set after measuring 0.93 % and 2.9 %
-  // (printed); a seam that lost or doubled the contributions of its nodes gives tens of %.
-  EXPECT_LT(periodic_box_drift(false), 0.02);
+  // net force is zero on a density-matched body (D[lambda]:D[v] vanishes for rigid v),
+  // collision forces are pairwise opposite, and along a periodic direction the characteristics
+  // sub-step gives back its interpolation's momentum deficit (FluidSolver's global fixer; 0.93 %
+  // over the run without it). Density-matched bodies: round-off from the second step on (the
+  // first sets the initial rigid motion at the nodes inside each body, whose lumped momentum
+  // is not the body's). Bodies heavier than the fluid are not conserved: the excess inertia
+  // of Eq. 30 reads u^n on the moved particle mesh P(t^{n+1}) (ux_old_), not U^n, and its
+  // convective term is not the rigid one; the bound 5 % is a regression guard set after
+  // measuring 2.9 % (3.1 % with the fixer; a seam that lost or doubled the contributions of
+  // its nodes gives tens of %).
+  EXPECT_LT(periodic_box_drift(false), 1e-10);
   EXPECT_LT(periodic_box_drift(true), 0.05);
 }
 
