@@ -65,14 +65,22 @@ RigidityProblem assemble_rigidity_problem(const std::vector<RigidBodyInput>& bod
       const double rx = bi.nodes(0, i) - bi.centre.x(), ry = bi.nodes(1, i) - bi.centre.y();
       const double acx = bi.collision_acc.x() - bi.collision_ang_acc * ry;
       const double acy = bi.collision_acc.y() + bi.collision_ang_acc * rx;
-      const double cx = bi.convective.size() ? bi.convective[i] : 0.0;
-      const double cy = bi.convective.size() ? bi.convective[n + i] : 0.0;
+      double cx = bi.convective.size() ? bi.convective[i] : 0.0;
+      double cy = bi.convective.size() ? bi.convective[n + i] : 0.0;
+      double ox = pu_old_x[offset + i], oy = pu_old_y[offset + i];
+      if (bi.rigid_inertia) {  // the body's own motion (SceneOptions.hpp, excess_inertia)
+        const Eigen::Vector3d& m = bi.motion_n;
+        ox = m[0] - m[2] * ry;
+        oy = m[1] + m[2] * rx;
+        cx = -m[2] * m[2] * rx;  // omega x (omega x r)
+        cy = -m[2] * m[2] * ry;
+      }
       // Virtual mass: its part of E Pi u^n above, plus the last step's change (U^n - U^{n-1}).
       const double vx = vm * (dxi[0] - dxi[2] * ry), vy = vm * (dxi[1] + dxi[2] * rx);
-      load[offset + i] = b.delta_rho_over_dt * pu_old_x[offset + i] - drho * (cx - f.gravity.x()) +
-                         bi.density * acx + vx;
-      load[np + offset + i] = b.delta_rho_over_dt * pu_old_y[offset + i] -
-                              drho * (cy - f.gravity.y()) + bi.density * acy + vy;
+      load[offset + i] =
+          b.delta_rho_over_dt * ox - drho * (cx - f.gravity.x()) + bi.density * acx + vx;
+      load[np + offset + i] =
+          b.delta_rho_over_dt * oy - drho * (cy - f.gravity.y()) + bi.density * acy + vy;
     }
     // Apply W per body, in place; less what the viscous sub-steps applied.
     Eigen::VectorXd lx = b.w * load.segment(offset, n), ly = b.w * load.segment(np + offset, n);

@@ -39,6 +39,11 @@ struct RigidBodyInput {
   /// 2015): LHS (U^{n+1} - U^n), RHS the previous step's (U^n - U^{n-1}); 0: none.
   double virtual_density = 0.0;
   Eigen::Vector3d previous_change{0.0, 0.0, 0.0};  ///< (U, V, omega)^n - (U, V, omega)^{n-1}
+  /// rigidity.excess_inertia = "rigid": the body's (U, V, omega)^n, whose rigid field replaces
+  /// u^n in the excess inertia and whose centripetal acceleration -omega^2 r the convective
+  /// term (which must then be empty); false: the seed's field form.
+  bool rigid_inertia = false;
+  Eigen::Vector3d motion_n{0.0, 0.0, 0.0};
 };
 
 /// The fluid side, global nodal vectors (one entry per velocity node).

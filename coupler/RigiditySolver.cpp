@@ -106,6 +106,17 @@ const std::vector<CouplingInfo>& rigidity_couplings() {
   return list;
 }
 
+const std::vector<CouplingInfo>& rigidity_excess_inertia_forms() {
+  static const std::vector<CouplingInfo> list = {
+      {"field",
+       "the seed's Eq. 30: (rho_s - rho_f) ((u^{n+1} - u^n) / dt + (u^{n+2/3} . grad) u^{n+2/3}) "
+       "with the fluid's u^n on the moved particle mesh"},
+      {"rigid",
+       "the body's own motion: its rigid velocity U^n + omega^n x r in place of u^n and its "
+       "centripetal acceleration for the convective term (conserves momentum to round-off)"}};
+  return list;
+}
+
 std::unique_ptr<RigiditySolver> make_rigidity_solver(const RigidityOptions& options) {
   return rigidity_solver_registry().make(options.solver, {}, options);
 }

@@ -58,6 +58,9 @@ struct CouplingInfo {
 /// Every coupling of the rigidity step to the viscous sub-steps (rigidity.coupling, Scene.hpp).
 const std::vector<CouplingInfo>& rigidity_couplings();
 
+/// Every form of the excess inertia of Eq. 30 (rigidity.excess_inertia, SceneOptions.hpp).
+const std::vector<CouplingInfo>& rigidity_excess_inertia_forms();
+
 /// Failure of the rigidity step (no convergence, singular system): exit code 3.
 class CouplingFailure : public std::runtime_error {
  public:

@@ -449,6 +449,7 @@ void Scene::rigidity_step() {
   const auto& ux = fluid_->velocity_x();
   const auto& uy = fluid_->velocity_y();
   const int nb = particles_->n_bodies();
+  const bool rigid_inertia = options_.rigidity.excess_inertia == "rigid";  // SceneOptions.hpp
   std::vector<RigidBodyInput> bodies(nb);
   for (int k = 0; k < nb; ++k) {
     auto& b = bodies[k];
@@ -460,7 +461,7 @@ void Scene::rigidity_step() {
     b.collision_ang_acc = collision_ang_acc_[k];
     const Eigen::Index n = b.nodes.cols();
     b.locations.resize(n);
-    b.convective.resize(2 * n);
+    b.convective.resize(rigid_inertia ? 0 : 2 * n);
     for (Eigen::Index p = 0; p < n; ++p) {
       if (!mesh.contains(b.nodes(0, p), b.nodes(1, p)))
         throw CouplingFailure("body " + std::to_string(k) + " left the fluid domain at t = " +
@@ -468,6 +469,7 @@ void Scene::rigidity_step() {
                               fmt(b.nodes(0, p)) + ", " + fmt(b.nodes(1, p)) + "))");
       const auto loc = mesh.locate(b.nodes(0, p), b.nodes(1, p));
       b.locations[p] = {loc.nodes, loc.weights};
+      if (rigid_inertia) continue;  // the body's own centripetal term (RigidityAssembly.cpp)
       // c = (u^{n+2/3} . grad) u^{n+2/3}: P1 gradient of the holding fluid triangle (Eq. 30)
       Eigen::Vector2d xyz[3];
       double u = 0.0, v = 0.0;
@@ -485,6 +487,10 @@ void Scene::rigidity_step() {
       }
       b.convective[p] = u * gu.x() + v * gu.y();
       b.convective[n + p] = u * gv.x() + v * gv.y();
+    }
+    if (rigid_inertia) {
+      b.rigid_inertia = true;
+      b.motion_n << u_prev_.col(k), omega_prev_[k];  // U^n (Eq. 24 at the step's start)
     }
     if (traction_) b.applied_force = excess_traction(k, b.nodes);  // at X^{n+1}
     if (b.density < options_.fluid->density && options_.rigidity.virtual_mass > 0.0) {

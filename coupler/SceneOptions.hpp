@@ -29,6 +29,11 @@ struct RigidityOptions {
   /// Virtual mass alpha (of rho_f V) on both sides of Eq. 30 for bodies lighter than the fluid
   /// (Scene.hpp); 0: the seed's Eq. 30 as written.
   double virtual_mass = 1.0;
+  /// The excess inertia of Eq. 30 (rigidity_excess_inertia_forms()): "field", the seed's
+  /// (rho_s - rho_f) ((u^{n+1} - u^n) / dt + (u^{n+2/3} . grad) u^{n+2/3}) on P(t^{n+1}), or
+  /// "rigid", the body's own motion: u^n replaced by its rigid velocity U^n + omega^n x r and
+  /// the convective term by its centripetal acceleration -omega^2 r (momentum-conservative).
+  std::string excess_inertia = "field";
 };
 
 struct SceneOptions {

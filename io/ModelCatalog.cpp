@@ -33,6 +33,12 @@ std::vector<Choice> rigidity_coupling_choices() {
   for (const auto& c : coupler::rigidity_couplings()) out.push_back({c.name, c.description});
   return out;
 }
+std::vector<Choice> rigidity_excess_inertia_choices() {
+  std::vector<Choice> out;
+  for (const auto& c : coupler::rigidity_excess_inertia_forms())
+    out.push_back({c.name, c.description});
+  return out;
+}
 std::vector<Choice> field_choices() {
   std::vector<Choice> out = {{"velocity", "fluid velocity at the velocity-mesh nodes"},
                              {"pressure", "pressure at the pressure-mesh (2h) nodes"}};

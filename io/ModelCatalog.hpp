@@ -16,6 +16,7 @@ std::vector<Choice> wall_profile_choices();
 std::vector<Choice> wall_modulation_choices();
 std::vector<Choice> rigidity_choices();
 std::vector<Choice> rigidity_coupling_choices();
+std::vector<Choice> rigidity_excess_inertia_choices();
 std::vector<Choice> field_choices();
 
 }  // namespace dlm::io

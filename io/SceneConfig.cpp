@@ -484,6 +484,9 @@ void read_scene(JsonReader r, SceneConfig& c) {
       "virtual_mass", s.rigidity.virtual_mass, Range::closed(0.0, 10.0), "",
       "virtual mass alpha rho_f V on both sides of Eq. 30 for bodies lighter than the fluid "
       "(Schwarz et al. 2015; 0: the seed's step, which refuses or loses rho_s / rho_f <= 0.2)");
+  g.choice("excess_inertia", s.rigidity.excess_inertia, rigidity_excess_inertia_choices(),
+           "the excess inertia (rho_s - rho_f) of Eq. 30: the seed's field form or the body's "
+           "rigid motion (coupler/SceneOptions.hpp)");
   g.finish();
   if (r.has("particles")) {
     s.particles.emplace();

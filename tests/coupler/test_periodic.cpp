@@ -99,7 +99,8 @@ TEST(Periodic, BodyCrossingTheSeamSeesTheForcesOfOneAwayFromIt) {
 }
 
 /// Total momentum of the DLM formulation: the fluid fills the whole domain (rho_f u over it,
-/// lumped), each body adds its excess (rho_s - rho_f) V U.
+/// lumped), each body adds its excess (rho_s - rho_f) A U, A its particle mesh's area (the
+/// volume Eq. 30 integrates over).
 Eigen::Vector2d total_momentum(const coupler::Scene& s) {
   const auto& f = s.fluid();
   const double rho_f = f.options().density;
@@ -107,7 +108,7 @@ Eigen::Vector2d total_momentum(const coupler::Scene& s) {
                     rho_f * f.lumped_mass().dot(f.velocity_y()));
   const auto& b = s.particles();
   for (int k = 0; k < b.n_bodies(); ++k)
-    p += b.masses()[k] * (1.0 - rho_f / b.densities()[k]) * b.velocities().col(k);
+    p += (b.densities()[k] - rho_f) * b.mesh(k).area() * b.velocities().col(k);
   return p;
 }
 
@@ -116,7 +117,7 @@ Eigen::Vector2d total_momentum(const coupler::Scene& s) {
 /// down through y = 0. `heavy`: bodies 1 and 2 are 2x and 3x the fluid's density, else all are
 /// density-matched. Returns the largest drift of the total momentum after the first step
 /// relative to its value then, and checks the collision and the crossings.
-double periodic_box_drift(bool heavy) {
+double periodic_box_drift(bool heavy, const std::string& excess_inertia = "field") {
   coupler::SceneOptions s =
       periodic_scene(1.0, 1.0, 1.0 / 64, {true, true}, 0.0, {0.0, 0.6, 0.005}, 1.0 / 32);
   s.fluid->viscosity = 0.005;
@@ -126,6 +127,7 @@ double periodic_box_drift(bool heavy) {
   b.x = 0.35, b.y = 0.52, b.u = heavy ? -1.0 : -2.0, b.density = heavy ? 2.0 : 1.0;
   c.x = 0.5, c.y = 0.15, c.v = -2.0, c.density = heavy ? 3.0 : 1.0;
   s.particles->bodies = {a, b, c};
+  s.rigidity.excess_inertia = excess_inertia;
   coupler::Scene scene(s);
   scene.step();
   const Eigen::Vector2d p1 = total_momentum(scene);
@@ -139,11 +141,11 @@ double periodic_box_drift(bool heavy) {
   }
   const auto& ps = scene.particles();
   std::printf(
-      "periodic box (%s): momentum after step 1 (%.4f, %.4f), largest drift since %.3e "
-      "(%.2f %%); closest gap of bodies 0 and 1 %.4f cm; body 2 at y = %.3f "
+      "periodic box (%s, excess inertia %s): momentum after step 1 (%.4f, %.4f), largest "
+      "drift since %.3e (%.2e); closest gap of bodies 0 and 1 %.4f cm; body 2 at y = %.3f "
       "(unwrapped)\n",
-      heavy ? "bodies 1, 2, 3 x rho_f" : "density-matched", p1.x(), p1.y(), drift,
-      100.0 * drift / p1.norm(), min_gap, ps.positions()(1, 2));
+      heavy ? "bodies 1, 2, 3 x rho_f" : "density-matched", excess_inertia.c_str(), p1.x(), p1.y(),
+      drift, drift / p1.norm(), min_gap, ps.positions()(1, 2));
   EXPECT_LT(min_gap, 1.0 / 32);          // they met (within the collision range)
   EXPECT_GT(min_gap, -0.01);             // without overlapping
   EXPECT_LT(ps.positions()(1, 2), 0.0);  // body 2 went through the bottom seam
@@ -166,6 +168,7 @@ TEST(Periodic, MomentumOfADoublyPeriodicBoxWithCollidingBodies) {
   // its nodes gives tens of %).
   EXPECT_LT(periodic_box_drift(false), 1e-10);
   EXPECT_LT(periodic_box_drift(true), 0.05);
+  EXPECT_LT(periodic_box_drift(true, "rigid"), 1e-10);
 }
 
 }  // namespace
