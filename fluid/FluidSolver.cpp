@@ -349,11 +349,19 @@ void FluidSolver::advect_velocity() {
 void FluidSolver::keep_periodic_momentum(const Eigen::VectorXd& bx, const Eigen::VectorXd& by,
                                          Eigen::VectorXd& tx, Eigen::VectorXd& ty) const {
   // Along a periodic direction transport conserves the momentum component: no flux through
-  // the seam and none through a wall (u . n = 0). The semi-Lagrangian interpolation does not;
-  // its deficit over the nodes it sets (not walls, not held) is added back uniformly there, a
-  // global conservation fixer (Priestley 1993, Mon. Wea. Rev. 121; the local error is left).
+  // the seam and none through a wall (u . n = 0; not done with an open side or inflow). The
+  // semi-Lagrangian interpolation does not; its deficit over the nodes it sets (not walls, not
+  // held) is added back uniformly there, a global conservation fixer (Priestley 1993, Mon. Wea.
+  // Rev. 121; the local error is left).
   const auto [px, py] = ops_->periodicity();
-  if (!px && !py) return;
+  if ((!px && !py) || walls_.has_outflow()) return;  // an open side lets momentum through
+  for (int n = 0; n < mesh_.n_nodes(); ++n) {        // and so does a wall with a normal velocity
+    if (!dirichlet_[static_cast<std::size_t>(n)]) continue;
+    const auto f = mesh_.boundary_flags(n);
+    const bool normal_x = f & (StructuredMesh::left_flag | StructuredMesh::right_flag);
+    const bool normal_y = f & (StructuredMesh::bottom_flag | StructuredMesh::top_flag);
+    if ((normal_x && wall_x_[n] != 0.0) || (normal_y && wall_y_[n] != 0.0)) return;
+  }
   const Eigen::VectorXd& m = ops_->lumped_mass();
   double mass = 0.0, dx = 0.0, dy = 0.0;
   for (int n = 0; n < mesh_.n_nodes(); ++n) {
