@@ -529,8 +529,9 @@ int VelocityMultigrid::solve(int c, const Eigen::VectorXd& bi, Eigen::VectorXd& 
   u.setZero();
   if (xi.size() == n_i) {
     for (Eigen::Index k = 0; k < n_i; ++k) u[interior_[k]] = xi[k];
-  } else {
-    xi.setZero(n_i);
+  } else {  // no guess: every entry is written at the end; the held ones are 0
+    xi.resize(n_i);
+    for (int k : held_interior_) xi[k] = 0.0;
   }
   // Held nodes (set_held): the solve is A_FF x_F = b_F - A_FH x_H. Their values are lifted
   // into b (one residual pass, only if one is not zero) and their entries of u, b and every
