@@ -59,9 +59,26 @@ def mesh(a, n_theta, length):
     return p, tri
 
 
-def solve(a, n_theta, length=6.0, eta=1.0, u_far=1.0):
-    p, tri = mesh(a, n_theta, length)
+def p2_values(lam):
+    """The 6 P2 basis functions at barycentrics lam (vertices, then the midpoint opposite each)."""
+    v = np.empty(6)
+    for k in range(3):
+        v[k] = lam[k] * (2.0 * lam[k] - 1.0)
+    for k in range(3):
+        i, j = [(1, 2), (2, 0), (0, 1)][k]
+        v[3 + k] = 4.0 * lam[i] * lam[j]
+    return v
+
+
+def taylor_hood(p, tri, eta=1.0, pressure_tri=None, n_pressure=None):
+    """P2-P1 Stokes saddle point [A, -B^T; -B, 0] on vertices p, triangles tri; unknowns
+    (ux, uy, p). pressure_tri / n_pressure: another numbering of the P1 pressure (a pressure
+    discontinuous across an interface has copies of its vertices); default the vertices.
+    Returns the matrix, the P2 nodes, the 6-node connectivity, the edges and their P2 node ids,
+    the triangle areas."""
     nv = len(p)
+    if pressure_tri is None:
+        pressure_tri, n_pressure = tri, nv
     # P2 nodes: vertices, then edge midpoints.
     e = np.sort(np.vstack([tri[:, [1, 2]], tri[:, [2, 0]], tri[:, [0, 1]]]), axis=1)
     edges, inv = np.unique(e, axis=0, return_inverse=True)
@@ -122,14 +139,22 @@ def solve(a, n_theta, length=6.0, eta=1.0, u_far=1.0):
     a_xx = assemble(kxx, rows6, cols6, (n2, n2))
     a_yy = assemble(kyy, rows6, cols6, (n2, n2))
     a_xy = assemble(kxy, rows6, cols6, (n2, n2))  # x rows, y columns
-    rows3 = np.repeat(tri, 6, axis=1).ravel()
+    rows3 = np.repeat(pressure_tri, 6, axis=1).ravel()
     cols3 = np.tile(conn, (1, 3)).ravel()
-    b_x = assemble(bx, rows3, cols3, (nv, n2))  # int psi d/dx(phi)
-    b_y = assemble(by, rows3, cols3, (nv, n2))
+    b_x = assemble(bx, rows3, cols3, (n_pressure, n2))  # int psi d/dx(phi)
+    b_y = assemble(by, rows3, cols3, (n_pressure, n2))
     # Saddle point [A, -B^T; -B, 0] (div u = 0), unknowns (ux, uy, p).
     visc = sp.bmat([[a_xx, a_xy], [a_xy.T, a_yy]], format="csr")
     b = sp.hstack([b_x, b_y], format="csr")
     big = sp.bmat([[visc, -b.T], [-b, None]], format="csr")
+    return big, nodes, conn, edges, area
+
+
+def solve(a, n_theta, length=6.0, eta=1.0, u_far=1.0):
+    p, tri = mesh(a, n_theta, length)
+    nv = len(p)
+    big, nodes, conn, edges, area = taylor_hood(p, tri, eta)
+    n2 = len(nodes)
     # Dirichlet data: walls and ends at (-U, 0), the cylinder at rest.
     rr = np.hypot(nodes[:, 0], nodes[:, 1])
     on_cyl = rr < a * (1.0 + 1e-9) + 1e-12
