@@ -18,18 +18,21 @@
 /// How Eq. 30 meets the viscous sub-steps (rigidity.coupling; docs/validation.md, viscous
 /// regime). Per body, a share s in [0, 1] of the known forces on its excess mass (buoyant
 /// weight (rho_s - rho_f) V g, the collision force and torque of Eq. 27) enters Eqs. 28-29 as a
-/// uniform traction on the body's boundary (the traction of a rigid disk in Stokes flow is
-/// nearly uniform), spread at X^n where u^n carries the body, each viscous sub-step taking the
-/// share of its viscosity; Eq. 30 then applies the rest (1 - s of them, the excess inertia,
-/// the convective term, the multiplier). The impulse of a step is unchanged.
+/// uniform traction on the body's boundary (the traction of a rigid disk in unbounded Stokes
+/// flow is uniform; between walls it is not, at O(k^2) in the confinement k), spread at X^n where
+/// u^n carries the body, each viscous sub-step taking the share of its viscosity; Eq. 30 then
+/// applies the rest (1 - s of them, the excess inertia, the convective term, the multiplier). The
+/// impulse of a step is unchanged.
 ///   - "split" (s = 0), the seed: Eqs. 28-29 treat the bodies as fluid. Each step Eq. 30 gives
 ///     a body its buoyancy impulse and the next viscous sub-steps, which do not know the body
 ///     is rigid, spread that momentum into the fluid: where the settling is creeping, a body's
 ///     speed tends to (rho_s - rho_f) |g| dt / rho_f above the drag-limited one (15x too fast
 ///     for a Stokes-regime disk at dt = 0.01).
-///   - "traction" (s = 1): a steady Stokes flow around a rigid body is then a fixed point of the
-///     step when all of the viscosity is in Eq. 28 (alpha = 1, beta = 0; the viscous solve of
-///     Eq. 29 does not see the pressure), so the drag does not depend on dt. In an inertial
+///   - "traction" (s = 1): with all of the viscosity in Eq. 28 (alpha = 1, beta = 0; the
+///     viscous solve of Eq. 29 does not see the pressure) a steady Stokes flow is a fixed point
+///     whose drag hardly depends on dt: that of the uniform traction on a disk of fluid whose
+///     non-rigid motion the rigidity step penalises by rho / dt; between walls it is 2 % slow
+///     at k = 0.2 (scripts/traction_coupling_model.py; exact as dt -> 0). In an inertial
 ///     settling the impulse on the light fluid of P(t^n) pushes fluid ahead of the body: an
 ///     O(dt) error of the opposite sign (-7 % at DKT Case A's Re ~ 10, dt = 0.01).
 ///   - "auto": s = 1 / (1 + (Ar / Ar_c)^2) (0 below 1e-3) by the body's Archimedes number
