@@ -59,10 +59,12 @@ ConformationRheology::Sym2 FenePRheology::local_update(const Sym2& c, const Mat2
     eq[2] = eq[1] * r;
     return eq[1] * eq[1];  // e^{-x dt/lambda}
   };
-  // T(x) = tr C(x) and its derivative dT/dx (both terms decrease with x).
+  // T(x) = tr C(x) and its derivative dT/dx (both terms decrease with x); the decays at x are
+  // kept in eq, e0 for the update below.
+  std::array<double, n_gauss> eq;
+  double e0 = 0.0;
   auto trace = [&](double x, double& slope) {
-    std::array<double, n_gauss> eq;
-    const double e0 = decays(x, eq);
+    e0 = decays(x, eq);
     double t = e0 * (m0[0] + m0[2]);
     slope = -(dt / lambda) * t;
     for (int q = 0; q < n_gauss; ++q) {
@@ -74,14 +76,20 @@ ConformationRheology::Sym2 FenePRheology::local_update(const Sym2& c, const Mat2
   };
   // phi(x) = (L^2 - T(x)) (2 x - f0) - (L^2 - 2): negative at x = f0/2 and wherever T >= L^2,
   // strictly increasing elsewhere; one root. Safeguarded Newton from x = f0 (the root in a
-  // steady state), bisection once the root is bracketed, doubling before.
+  // steady state), bisection once the root is bracketed, doubling before. A Newton step below
+  // 1e-14 x ends it before the safeguard, at the x just evaluated (whose decays are then the
+  // update's): at the root the step is rounding, which may fall on the wrong side of the
+  // bracket, and bisecting from there cost eight iterations (10.6 an update on average in
+  // bench_fluid's FENE-P step, 2.9 without).
   double lo = 0.5 * f0;
   double hi = std::numeric_limits<double>::infinity();
   double x = f0;
+  bool evaluated = false;  // eq and e0 are those of x
   for (int it = 0; it < 200; ++it) {
     double slope = 0.0;
     const double t = trace(x, slope);
     const double phi = (l2 - t) * (2.0 * x - f0) - (l2 - 2.0);
+    evaluated = true;
     if (phi == 0.0) break;
     if (phi < 0.0) {
       lo = x;
@@ -90,13 +98,13 @@ ConformationRheology::Sym2 FenePRheology::local_update(const Sym2& c, const Mat2
     }
     const double dphi = -slope * (2.0 * x - f0) + 2.0 * (l2 - t);
     double next = x - phi / dphi;
+    if (std::abs(next - x) <= 1e-14 * x) break;  // converged
     if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * x;
-    const bool done = std::abs(next - x) <= 1e-14 * x;
     x = next;
-    if (done || (std::isfinite(hi) && hi - lo <= 1e-15 * hi)) break;
+    evaluated = false;
+    if (std::isfinite(hi) && hi - lo <= 1e-15 * hi) break;
   }
-  std::array<double, n_gauss> eq;
-  const double e0 = decays(x, eq);
+  if (!evaluated) e0 = decays(x, eq);
   Sym2 out{e0 * m0[0], e0 * m0[1], e0 * m0[2]};
   for (int q = 0; q < n_gauss; ++q) {
     const double wq = w[q] * eq[q];
