@@ -11,7 +11,12 @@
 ///       f = G^{-1}(g - R xi) - E R xi,  G = Pi D^{-1} Pi^T,  g = Pi (u_fixed + D^{-1} b),
 ///       (R^T G^{-1} R + R^T E R) xi = R^T G^{-1} g,            (3 x 3 per body, coupled)
 ///       u = u_fixed + D^{-1} (b - Pi^T G^{-1} (g - R xi)).
-///     One sparse Cholesky of G per cluster; rigid to round-off.
+///     One sparse Cholesky of G per cluster; rigid to round-off (Pi u = R xi for any xi). The
+///     rigid-motion system is dense (G^{-1} couples the bodies of a cluster): for up to 8 bodies
+///     it is formed (3 n_b solves with G) and factored; above, it is solved by conjugate
+///     gradients preconditioned per body with the 3 x 3 block of its own nodes' part of G, one
+///     solve with G an iteration, to 1e-13 (about 25 iterations for 100- and 400-body clusters
+///     against 300 and 1200 solves; docs/validation.md, non-smooth contact).
 
 #include <memory>
 #include <string>

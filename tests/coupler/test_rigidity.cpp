@@ -162,6 +162,50 @@ TEST(Rigidity, BodiesSharingFluidNodesFormOneCluster) {
   EXPECT_EQ(rigidity_clusters({a.input, b.input, c.input}, {1, 0}).size(), 1u);
 }
 
+TEST(Rigidity, DirectSolveOfALargeClusterKeepsMomentumAndAgreesWithUzawaCg) {
+  // Twelve disks 0.005 cm apart (one cluster: they share fluid nodes), of four densities, at
+  // rest in fluid at rest: above 8 bodies the direct solver finds the rigid motions by
+  // conjugate gradients on their Schur complement (DirectRigiditySolver.cpp). Rigid to
+  // round-off by construction; the momentum balance of Eq. 30 (as in the test above, summed
+  // over the bodies) is what the iteration's accuracy sets; uzawa-cg must agree.
+  Fluid f;
+  f.u.setZero();
+  f.v.setZero();
+  f.u_old.setZero();
+  f.v_old.setZero();
+  std::vector<Body> disks;
+  disks.reserve(12);  // input.triangles points into each Body
+  const double densities[] = {1.0, 1.01, 2.0, 3.0};
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 4; ++col)
+      disks.emplace_back(f, 0.05, Eigen::Vector2d(0.3 + 0.105 * col, 0.4 + 0.105 * row),
+                         densities[(row + col) % 4], 1.5 / 64);
+  std::vector<RigidBodyInput> inputs;
+  for (const auto& d : disks) inputs.push_back(d.input);
+  ASSERT_EQ(rigidity_clusters(inputs).size(), 1u);
+  const double dt = 0.01;
+  Projection p1, p2;
+  const auto direct = solve("direct", inputs, f, dt, {0, -981}, p1);
+  const auto uzawa = solve("uzawa-cg", inputs, f, dt, {0, -981}, p2, 1e-10);
+  EXPECT_LT(direct.residual, 1e-10);
+  Eigen::VectorXd u1 = f.u, v1 = f.v;
+  scatter_rigidity_result(p1, direct, u1, v1);
+  double px = f.mass.dot(u1), py = f.mass.dot(v1), weight = 0.0;
+  for (std::size_t k = 0; k < disks.size(); ++k) {
+    const double excess = (inputs[k].density - 1.0) * disks[k].mesh.area();
+    px += excess * direct.rigid[k][0];
+    py += excess * direct.rigid[k][1];
+    weight += excess * dt * -981.0;
+  }
+  EXPECT_NEAR(px, 0.0, 1e-12);
+  EXPECT_NEAR(py, weight, 1e-12 * std::abs(weight));
+  const double diff = (uzawa.u - direct.u).norm() / direct.u.norm();
+  EXPECT_LT(diff, 1e-8);
+  std::printf(
+      "12-body cluster: direct %d CG iterations, uzawa-cg %d; |u - u_direct| / |u| = %.2e\n",
+      direct.iterations, uzawa.iterations, diff);
+}
+
 /// The prescribed-motion step (PrescribedMotion.hpp) of `body` at the motion xi.
 PrescribedResult solve_prescribed_body(const Body& body, Fluid& f, const Eigen::Vector3d& xi,
                                        double dt, Projection& pi) {
