@@ -25,6 +25,23 @@ import scipy.sparse.linalg as spla
 from scipy.spatial import Delaunay
 
 
+def channel_points(r_out, h_out, length):
+    """The tensor grid of the channel [-length, length] x [-1, 1] outside the rings (radius
+    r_out): spacing h_out (the outer ring's) across and near the body, growing by 8 % a cell to
+    at most 0.1 beyond |x| = 1.2."""
+    ys = np.linspace(-1.0, 1.0, int(np.ceil(2.0 / h_out)) + 1)
+    xs, hx = [0.0], h_out
+    while xs[-1] < length:
+        xs.append(xs[-1] + hx)
+        if xs[-1] > 1.2:
+            hx = min(hx * 1.08, 0.1)
+    xs = np.array(xs) * (length / xs[-1])
+    xs = np.concatenate([-xs[:0:-1], xs])
+    gx, gy = np.meshgrid(xs, ys)
+    g = np.column_stack([gx.ravel(), gy.ravel()])
+    return g[np.hypot(g[:, 0], g[:, 1]) > r_out + 0.7 * h_out]
+
+
 def mesh(a, n_theta, length):
     """Vertices and triangles of the channel [-length, length] x [-1, 1] minus the disk r < a."""
     dth = 2.0 * np.pi / n_theta
@@ -37,21 +54,7 @@ def mesh(a, n_theta, length):
     for i, r in enumerate(radii):
         th = (np.arange(n_theta) + 0.5 * (i % 2)) * dth
         pts.append(np.column_stack([r * np.cos(th), r * np.sin(th)]))
-    h_out = radii[-1] * dth  # the outer ring's spacing continues outside
-    ny = int(np.ceil(2.0 / h_out))
-    ys = np.linspace(-1.0, 1.0, ny + 1)
-    xs = [0.0]
-    hx = h_out
-    while xs[-1] < length:
-        xs.append(xs[-1] + hx)
-        if xs[-1] > 1.2:
-            hx = min(hx * 1.08, 0.1)
-    xs = np.array(xs) * (length / xs[-1])
-    xs = np.concatenate([-xs[:0:-1], xs])
-    gx, gy = np.meshgrid(xs, ys)
-    g = np.column_stack([gx.ravel(), gy.ravel()])
-    keep = np.hypot(g[:, 0], g[:, 1]) > radii[-1] + 0.7 * h_out
-    pts.append(g[keep])
+    pts.append(channel_points(radii[-1], radii[-1] * dth, length))
     p = np.vstack(pts)
     tri = Delaunay(p).simplices
     c = p[tri].mean(axis=1)

@@ -62,18 +62,7 @@ def mesh(a, n_theta, length):
     cx, cy = np.meshgrid(g, g)
     c = np.column_stack([cx.ravel(), cy.ravel()])
     pts.append(c[np.hypot(c[:, 0], c[:, 1]) < inner[-1] - 0.7 * hc])
-    h_out = outer[-1] * dth
-    ys = np.linspace(-1.0, 1.0, int(np.ceil(2.0 / h_out)) + 1)
-    xs, hx = [0.0], h_out
-    while xs[-1] < length:
-        xs.append(xs[-1] + hx)
-        if xs[-1] > 1.2:
-            hx = min(hx * 1.08, 0.1)
-    xs = np.array(xs) * (length / xs[-1])
-    xs = np.concatenate([-xs[:0:-1], xs])
-    gx, gy = np.meshgrid(xs, ys)
-    g = np.column_stack([gx.ravel(), gy.ravel()])
-    pts.append(g[np.hypot(g[:, 0], g[:, 1]) > outer[-1] + 0.7 * h_out])
+    pts.append(ref.channel_points(outer[-1], outer[-1] * dth, length))
     p = np.vstack(pts)
     return p, Delaunay(p).simplices
 
