@@ -162,23 +162,22 @@ TEST(Rigidity, BodiesSharingFluidNodesFormOneCluster) {
   EXPECT_EQ(rigidity_clusters({a.input, b.input, c.input}, {1, 0}).size(), 1u);
 }
 
-TEST(Rigidity, DirectSolveOfALargeClusterKeepsMomentumAndAgreesWithUzawaCg) {
-  // Twelve disks 0.005 cm apart (one cluster: they share fluid nodes), of four densities, at
-  // rest in fluid at rest: above 8 bodies the direct solver finds the rigid motions by
-  // conjugate gradients on their Schur complement (DirectRigiditySolver.cpp). Rigid to
-  // round-off by construction; the momentum balance of Eq. 30 (as in the test above, summed
-  // over the bodies) is what the iteration's accuracy sets; uzawa-cg must agree.
+/// rows x cols disks of radius r, `spacing` apart, of four densities, at rest in fluid at rest,
+/// as one cluster (they share fluid nodes): the direct solve keeps the momentum balance of
+/// Eq. 30 (as in the test above, summed over the bodies) and agrees with uzawa-cg.
+void expect_cluster_momentum_and_agreement(int rows, int cols, double r, double spacing) {
   Fluid f;
   f.u.setZero();
   f.v.setZero();
   f.u_old.setZero();
   f.v_old.setZero();
   std::vector<Body> disks;
-  disks.reserve(12);  // input.triangles points into each Body
+  disks.reserve(static_cast<std::size_t>(rows * cols));  // input.triangles points into a Body
   const double densities[] = {1.0, 1.01, 2.0, 3.0};
-  for (int row = 0; row < 3; ++row)
-    for (int col = 0; col < 4; ++col)
-      disks.emplace_back(f, 0.05, Eigen::Vector2d(0.3 + 0.105 * col, 0.4 + 0.105 * row),
+  const double x0 = 0.5 - 0.5 * spacing * (cols - 1), y0 = 0.5 - 0.5 * spacing * (rows - 1);
+  for (int row = 0; row < rows; ++row)
+    for (int col = 0; col < cols; ++col)
+      disks.emplace_back(f, r, Eigen::Vector2d(x0 + spacing * col, y0 + spacing * row),
                          densities[(row + col) % 4], 1.5 / 64);
   std::vector<RigidBodyInput> inputs;
   for (const auto& d : disks) inputs.push_back(d.input);
@@ -202,8 +201,19 @@ TEST(Rigidity, DirectSolveOfALargeClusterKeepsMomentumAndAgreesWithUzawaCg) {
   const double diff = (uzawa.u - direct.u).norm() / direct.u.norm();
   EXPECT_LT(diff, 1e-8);
   std::printf(
-      "12-body cluster: direct %d CG iterations, uzawa-cg %d; |u - u_direct| / |u| = %.2e\n",
-      direct.iterations, uzawa.iterations, diff);
+      "%d-body cluster: direct %d iterations (1: the dense path), uzawa-cg %d; |u - u_direct| / "
+      "|u| = %.2e\n",
+      rows * cols, direct.iterations, uzawa.iterations, diff);
+}
+
+TEST(Rigidity, DirectSolveOfLargeClustersKeepsMomentumAndAgreesWithUzawaCg) {
+  // Above 8 bodies the direct solver finds the rigid motions by conjugate gradients on their
+  // Schur complement (DirectRigiditySolver.cpp): rigid to round-off by construction, the
+  // momentum balance is what the iteration's accuracy sets. 4 (the dense path), 12 and 100
+  // bodies, 0.005 cm apart.
+  expect_cluster_momentum_and_agreement(2, 2, 0.05, 0.105);
+  expect_cluster_momentum_and_agreement(3, 4, 0.05, 0.105);
+  expect_cluster_momentum_and_agreement(10, 10, 0.03, 0.065);
 }
 
 /// The prescribed-motion step (PrescribedMotion.hpp) of `body` at the motion xi.
