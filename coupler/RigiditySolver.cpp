@@ -45,11 +45,17 @@ RigidityResult RigiditySolver::solve(const RigidityProblem& p) const {
 double RigiditySolver::measure(const RigidityProblem& p, const Eigen::VectorXd& u,
                                RigidityResult* out) {
   const Eigen::Index nl = p.n_local();
-  // Measure rigidity: ||D[Pi u]||_{L2(P)}^2 = (Pi u)^T K (Pi u) per body.
-  auto body_nodes = [&](const Eigen::VectorXd& v, const RigidityProblem::Body& body) {
+  // Measure rigidity: ||D[Pi u]||_{L2(P)}^2 = (Pi u)^T K (Pi u) per body. Pi u once for the
+  // cluster (per body it cost n_b products over the whole cluster: most of a 700-body bed's
+  // step in sedimentation_1000).
+  const bool with_start = p.u_start.size() == 2 * nl;
+  const Eigen::VectorXd pux = p.pi * u.head(nl), puy = p.pi * u.tail(nl);
+  Eigen::VectorXd psx, psy;
+  if (with_start) psx = p.pi * p.u_start.head(nl), psy = p.pi * p.u_start.tail(nl);
+  auto body_nodes = [](const Eigen::VectorXd& vx, const Eigen::VectorXd& vy,
+                       const RigidityProblem::Body& body) {
     Eigen::VectorXd up(2 * body.n_nodes);
-    const Eigen::VectorXd ux = p.pi * v.head(nl), uy = p.pi * v.tail(nl);
-    up << ux.segment(body.offset, body.n_nodes), uy.segment(body.offset, body.n_nodes);
+    up << vx.segment(body.offset, body.n_nodes), vy.segment(body.offset, body.n_nodes);
     return up;
   };
   // ||D[u]|| of the deviation from the fitted rigid motion (D[R xi] = 0 exactly), so that the
@@ -64,13 +70,13 @@ double RigiditySolver::measure(const RigidityProblem& p, const Eigen::VectorXd& 
   if (out) out->rigid.clear();
   for (const auto& body : p.bodies) {
     Eigen::Vector3d rigid;
-    const double strain = strain_of(body_nodes(u, body), body, rigid);
+    const double strain = strain_of(body_nodes(pux, puy, body), body, rigid);
     // Relative to the strain the step started from plus the body's own rate (|U| + |omega| R)/R,
     // R = sqrt(|P| / pi): dimensionless, and defined when the fluid starts at rest.
     double start_strain = 0.0;
-    if (p.u_start.size() == 2 * nl) {
+    if (with_start) {
       Eigen::Vector3d unused;
-      start_strain = strain_of(body_nodes(p.u_start, body), body, unused);
+      start_strain = strain_of(body_nodes(psx, psy, body), body, unused);
     }
     const double radius = std::sqrt(body.area / 3.141592653589793);
     const double scale =
