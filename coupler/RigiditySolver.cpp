@@ -107,7 +107,8 @@ const std::vector<CouplingInfo>& rigidity_couplings() {
        "traction for creeping settling, split for inertial (coupler/Scene.hpp)"},
       {"traction",
        "the forces on the bodies' excess mass enter Eqs. 28-29 as a boundary traction "
-       "(drag consistent in the viscous limit, with fluid.alpha = 1)"},
+       "(drag independent of dt in the viscous limit, with fluid.alpha = 1; 2 % slow between "
+       "walls at k = 0.2: the uniform traction, docs/validation.md)"},
       {"split", "the seed's Eqs. 28-30 as written (in creeping flow speeds depend on dt)"}};
   return list;
 }
