@@ -87,6 +87,7 @@ FluidSolver::FluidSolver(const FluidOptions& options, double dt)
   const double c_mass = options_.density / dt_;
   // bdf2 starts with rho/dt too (its backward Euler first step; stokes_step switches).
   held_mask_.assign(dirichlet_.size(), 0);
+  kept_in_transport_.assign(dirichlet_.size(), 0);
   stokes_ = std::make_unique<StokesSolver>(*ops_, dirichlet_, c_mass, options_.alpha * eta,
                                            options_.solver_tol, options_.max_iterations,
                                            options_.velocity_solver, pressure_outflow);
@@ -148,18 +149,21 @@ void FluidSolver::impose_walls() {
 
 void FluidSolver::impose_held() {
   for (std::size_t k = 0; k < held_.size(); ++k) {
+    if (!stokes_only_.empty() && stokes_only_[k]) continue;
     ux_[held_[k]] = held_x_[static_cast<Eigen::Index>(k)];
     uy_[held_[k]] = held_y_[static_cast<Eigen::Index>(k)];
   }
 }
 
-void FluidSolver::set_held_velocity(std::vector<int> nodes, Eigen::VectorXd ux,
-                                    Eigen::VectorXd uy) {
+void FluidSolver::set_held_velocity(std::vector<int> nodes, Eigen::VectorXd ux, Eigen::VectorXd uy,
+                                    std::vector<char> stokes_only) {
   const auto n = static_cast<std::size_t>(mesh_.n_nodes());
-  if (ux.size() != static_cast<Eigen::Index>(nodes.size()) || uy.size() != ux.size())
+  if (ux.size() != static_cast<Eigen::Index>(nodes.size()) || uy.size() != ux.size() ||
+      (!stokes_only.empty() && stokes_only.size() != nodes.size()))
     throw std::invalid_argument("FluidSolver::set_held_velocity: " + std::to_string(nodes.size()) +
                                 " nodes with " + std::to_string(ux.size()) + " and " +
-                                std::to_string(uy.size()) + " values");
+                                std::to_string(uy.size()) + " values, " +
+                                std::to_string(stokes_only.size()) + " flags");
   std::vector<char> mask(n, 0);
   for (int node : nodes) {
     if (node < 0 || static_cast<std::size_t>(node) >= n ||
@@ -172,7 +176,11 @@ void FluidSolver::set_held_velocity(std::vector<int> nodes, Eigen::VectorXd ux,
     held_mask_.swap(mask);
     held_changed_ = true;
   }
+  kept_in_transport_ = held_mask_;
+  for (std::size_t k = 0; k < stokes_only.size(); ++k)
+    if (stokes_only[k]) kept_in_transport_[static_cast<std::size_t>(nodes[k])] = 0;
   held_ = std::move(nodes);
+  stokes_only_ = std::move(stokes_only);
   held_x_ = std::move(ux);
   held_y_ = std::move(uy);
 }
@@ -284,6 +292,61 @@ void FluidSolver::stokes_step(double t_next) {
   stats_.stokes_seconds = seconds_since(t0) - transport_seconds_;
 }
 
+int FluidSolver::solve_held_response(const Eigen::VectorXd& hx, const Eigen::VectorXd& hy,
+                                     HeldResponse& r) {
+  const auto nh = static_cast<Eigen::Index>(held_.size());
+  if (hx.size() != nh || hy.size() != nh)
+    throw std::invalid_argument("FluidSolver::solve_held_response: " + std::to_string(nh) +
+                                " held nodes with " + std::to_string(hx.size()) + " and " +
+                                std::to_string(hy.size()) + " values");
+  if (held_changed_) hold_in_velocity_blocks();
+  const Eigen::Index n = mesh_.n_nodes();
+  Eigen::VectorXd bx = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd by = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index k = 0; k < nh; ++k) {
+    bx[held_[static_cast<std::size_t>(k)]] = hx[k];
+    by[held_[static_cast<std::size_t>(k)]] = hy[k];
+  }
+  if (r.ux.size() != n || r.uy.size() != n) {
+    r.ux.setZero(n);
+    r.uy.setZero(n);
+  }
+  if (r.p.size() != pressure_mesh_.n_nodes()) r.p.setZero(pressure_mesh_.n_nodes());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const auto result = stokes_->solve(zero, zero, bx, by, r.ux, r.uy, r.p);
+  // The held rows' residual A u - B^T p (no load), as in stokes_step.
+  const auto& a = stokes_->velocity_block().full_matrix();
+  const Eigen::VectorXd gx = ops_->divergence_x().transpose() * r.p;
+  const Eigen::VectorXd gy = ops_->divergence_y().transpose() * r.p;
+  r.fx.setZero(n);
+  r.fy.setZero(n);
+  for (const int node : held_) {
+    r.fx[node] = a.row(node).dot(r.ux) - gx[node];
+    r.fy[node] = a.row(node).dot(r.uy) - gy[node];
+  }
+  return result.iterations;
+}
+
+void FluidSolver::add_held_response(const HeldResponse& r, double c) {
+  const auto nh = static_cast<Eigen::Index>(held_.size());
+  if (r.ux.size() != ux_.size() || r.p.size() != p_.size() || r.fx.size() != ux_.size() ||
+      held_fx_.size() != ux_.size())
+    throw std::invalid_argument(
+        "FluidSolver::add_held_response: not a response of this mesh, or no held step");
+  ux_ += c * r.ux;
+  uy_ += c * r.uy;
+  p_ += c * r.p;
+  for (Eigen::Index k = 0; k < nh; ++k) {
+    const int node = held_[static_cast<std::size_t>(k)];
+    held_x_[k] += c * r.ux[node];
+    held_y_[k] += c * r.uy[node];
+    bc_x_[node] = held_x_[k];  // the data of Eq. 29's viscous solve (boundary_x())
+    bc_y_[node] = held_y_[k];
+    held_fx_[node] += c * r.fx[node];
+    held_fy_[node] += c * r.fy[node];
+  }
+}
+
 void FluidSolver::bdf2_history(Eigen::VectorXd& hx, Eigen::VectorXd& hy) {
   if (prev_x_.size() == 0) {  // first step: backward Euler along the characteristics of u^0
     advection_->transport(ux_, uy_, dt_, hx, hy);
@@ -338,6 +401,7 @@ void FluidSolver::advect_velocity() {
     const double c = options_.density / dt_;
     const Eigen::VectorXd& m = ops_->lumped_mass();
     for (std::size_t k = 0; k < held_.size(); ++k) {
+      if (!stokes_only_.empty() && stokes_only_[k]) continue;  // released: transported freely
       const int node = held_[k];
       held_fx_[node] += c * m[node] * (held_x_[static_cast<Eigen::Index>(k)] - ux_[node]);
       held_fy_[node] += c * m[node] * (held_y_[static_cast<Eigen::Index>(k)] - uy_[node]);
@@ -365,7 +429,7 @@ void FluidSolver::keep_periodic_momentum(const Eigen::VectorXd& bx, const Eigen:
   const Eigen::VectorXd& m = ops_->lumped_mass();
   double mass = 0.0, dx = 0.0, dy = 0.0;
   for (int n = 0; n < mesh_.n_nodes(); ++n) {
-    if (dirichlet_[static_cast<std::size_t>(n)] || held_mask_[static_cast<std::size_t>(n)])
+    if (dirichlet_[static_cast<std::size_t>(n)] || kept_in_transport_[static_cast<std::size_t>(n)])
       continue;
     mass += m[n];
     dx += m[n] * (bx[n] - tx[n]);
@@ -373,7 +437,7 @@ void FluidSolver::keep_periodic_momentum(const Eigen::VectorXd& bx, const Eigen:
   }
   if (!(mass > 0.0)) return;
   for (int n = 0; n < mesh_.n_nodes(); ++n) {
-    if (dirichlet_[static_cast<std::size_t>(n)] || held_mask_[static_cast<std::size_t>(n)])
+    if (dirichlet_[static_cast<std::size_t>(n)] || kept_in_transport_[static_cast<std::size_t>(n)])
       continue;
     if (px) tx[n] += dx / mass;
     if (py) ty[n] += dy / mass;

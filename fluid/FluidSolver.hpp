@@ -128,15 +128,38 @@ class FluidSolver {
   /// driven disk's torque was dt-dependent where nu dt / h^2 is large). ux, uy: the values at
   /// `nodes`, in the same order; empty vectors: none. Where the set of nodes changes, the next
   /// stokes_step hands it to the velocity blocks (VelocityBlockSolver::set_held: the structured
-  /// path masks its iteration, Cholesky and PETSc factor again). Throws
+  /// path masks its iteration, Cholesky and PETSc factor again). stokes_only (empty, or one
+  /// flag per node): nodes held in the Stokes sub-step (Eq. 28) only and transported freely in
+  /// Eq. 29 (with beta > 0 its viscous solve holds them too); the coupler's held coupling holds
+  /// a free body's fluid so, at X^n, and the transport carries it to X^{n+1}. Throws
   /// std::invalid_argument for a wall node, a node out of range or repeated, or a size mismatch.
-  void set_held_velocity(std::vector<int> nodes, Eigen::VectorXd ux, Eigen::VectorXd uy);
+  void set_held_velocity(std::vector<int> nodes, Eigen::VectorXd ux, Eigen::VectorXd uy,
+                         std::vector<char> stokes_only = {});
   /// The force (dyn/cm) each held node exerted on the fluid over the last step, the momentum
   /// its constraint supplied divided by dt: the residual of its rows of Eqs. 28-29, A u - B^T p
-  /// - f (Stokes sub-step) plus the viscous solve's or the transport's share of Eq. 29; zero at
-  /// the other nodes, empty without held nodes.
+  /// - f (Stokes sub-step) plus the viscous solve's or the transport's share of Eq. 29 (none for
+  /// a node held in Eq. 28 only); zero at the other nodes, empty without held nodes.
   const Eigen::VectorXd& held_force_x() const { return held_fx_; }
   const Eigen::VectorXd& held_force_y() const { return held_fy_; }
+  /// The part of the last stokes_step that the held values alone give: the Stokes problem of
+  /// Eq. 28 with the same operator and held set, no load, u^n = 0, zero wall data and the held
+  /// nodes at (hx, hy) (in set_held_velocity's order). ux, uy, p: its solution; fx, fy: the
+  /// force of each held node (held_force_x()'s meaning: per node, zero at the others).
+  struct HeldResponse {
+    Eigen::VectorXd ux, uy, p, fx, fy;
+  };
+  /// Solves for a HeldResponse, starting from r's fields if they have the mesh's sizes (the
+  /// response to a nearby held set converges in a few iterations). Returns the Uzawa
+  /// iterations. The Stokes problem is linear, so that the step's solution for other held
+  /// values is the last one plus a combination of responses (add_held_response): the free-body
+  /// hold of the rigidity coupling (coupler/Scene.hpp). Call after stokes_step, before
+  /// advection_step. Throws std::invalid_argument for a size mismatch, FluidFailure like
+  /// stokes_step.
+  int solve_held_response(const Eigen::VectorXd& hx, const Eigen::VectorXd& hy, HeldResponse& r);
+  /// Adds c times a response to u^{n+1/3}, p^{n+1/3}, the held values and the held nodes'
+  /// forces. A response of an earlier held set is the response of the current one up to the
+  /// nodes that entered or left it (the caller decides when that is close enough).
+  void add_held_response(const HeldResponse& r, double c);
   /// Optional time-dependent wall data u_Gamma(x, y, t) (Eq. 4), replacing options.walls from
   /// the next sub-step on: each sub-step evaluates it at its t_next (empty function = the
   /// constant options.walls). Used for unsteady exact solutions (start-up Poiseuille flow).
@@ -205,10 +228,12 @@ class FluidSolver {
   std::unique_ptr<FluidOperators> ops_;
   std::unique_ptr<Rheology> rheology_;
   WallConditions walls_;
-  std::vector<char> dirichlet_;         // the wall nodes (dirichlet_mask())
-  std::vector<char> held_mask_;         // per node: 1 at the held nodes
-  std::vector<char> pressure_outflow_;  // StokesSolver's pressure_outflow
-  std::vector<int> held_;               // set_held_velocity
+  std::vector<char> dirichlet_;          // the wall nodes (dirichlet_mask())
+  std::vector<char> held_mask_;          // per node: 1 at the held nodes
+  std::vector<char> pressure_outflow_;   // StokesSolver's pressure_outflow
+  std::vector<int> held_;                // set_held_velocity
+  std::vector<char> stokes_only_;        // per held node: released in the transport (or empty)
+  std::vector<char> kept_in_transport_;  // per node: held through the transport too
   Eigen::VectorXd held_x_;
   Eigen::VectorXd held_y_;
   bool held_changed_ = false;  // held_mask_ changed: tell the velocity blocks before solving

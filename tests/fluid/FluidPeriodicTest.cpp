@@ -479,5 +479,69 @@ TEST(PeriodicBox, HeldNodesKeepTheirValuesAndTheirForceIsTheMomentumTheyGive) {
   EXPECT_EQ(s.statistics().velocity_block_builds, 1);  // the same nodes: built once
 }
 
+TEST(PeriodicBox, HeldResponsesSuperposeToTheStepOfOtherHeldValues) {
+  // The Stokes sub-step is linear in the held values (FluidSolver::solve_held_response: how
+  // the held coupling moves a free body's held velocity, coupler/Scene.hpp): a step with the
+  // disk of the test above held at v0, plus the response to v1 - v0, is the step held at v1,
+  // in velocity, pressure and the held nodes' forces, to the solver's tolerance; and the
+  // advection sub-step then keeps v1 at the held nodes.
+  FluidOptions o = torus(32, 1.0);
+  o.alpha = 1.0;
+  o.beta = 0.0;
+  FluidSolver a(o, 0.01);
+  FluidSolver b(o, 0.01);
+  for (FluidSolver* f : {&a, &b})
+    f->set_initial_velocity([](double x, double y) -> std::array<double, 2> {
+      return {0.3 * std::sin(2 * pi * y), 0.2 * std::sin(2 * pi * x)};
+    });
+  const auto& mesh = a.mesh();
+  std::vector<int> nodes;
+  std::vector<double> v0x, v0y, v1x, v1y;
+  for (int n = 0; n < mesh.n_nodes(); ++n) {
+    const auto xy = mesh.node_coordinates(n);
+    const double rx = xy[0] - 0.5, ry = xy[1] - 0.5;
+    if (std::hypot(rx, ry) >= 0.2) continue;
+    nodes.push_back(n);
+    v0x.push_back(0.1);
+    v0y.push_back(-0.2);
+    v1x.push_back(1.0 - 2.0 * ry);
+    v1y.push_back(2.0 * rx);
+  }
+  auto vec = [](std::vector<double>& v) { return Eigen::Map<Eigen::VectorXd>(v.data(), v.size()); };
+  a.set_held_velocity(nodes, vec(v0x), vec(v0y));
+  b.set_held_velocity(nodes, vec(v1x), vec(v1y));
+  a.stokes_step(0.01);
+  b.stokes_step(0.01);
+  FluidSolver::HeldResponse r;
+  const int iterations = a.solve_held_response(vec(v1x) - vec(v0x), vec(v1y) - vec(v0y), r);
+  a.add_held_response(r, 1.0);
+  const double du = std::max((a.velocity_x() - b.velocity_x()).cwiseAbs().maxCoeff(),
+                             (a.velocity_y() - b.velocity_y()).cwiseAbs().maxCoeff());
+  const double dp = (a.pressure() - b.pressure()).cwiseAbs().maxCoeff();
+  const double df = std::max((a.held_force_x() - b.held_force_x()).cwiseAbs().maxCoeff(),
+                             (a.held_force_y() - b.held_force_y()).cwiseAbs().maxCoeff());
+  const double fs =
+      std::max(b.held_force_x().cwiseAbs().maxCoeff(), b.held_force_y().cwiseAbs().maxCoeff());
+  const double ps = b.pressure().cwiseAbs().maxCoeff();
+  a.advection_step(0.01);
+  double kept = 0.0;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    kept = std::max({kept, std::abs(a.velocity_x()[nodes[i]] - v1x[i]),
+                     std::abs(a.velocity_y()[nodes[i]] - v1y[i])});
+  std::printf(
+      "held response (%d Uzawa iterations): superposed - direct: velocity %.1e cm/s, "
+      "pressure %.1e of %.2e, held force %.1e of %.2e; held values after transport %.1e\n",
+      iterations, du, dp, ps, df, fs, kept);
+  EXPECT_GT(iterations, 0);
+  EXPECT_LT(du, 1e-6);  // solver_tol 1e-8 relative (FluidOptions), speeds O(1)
+  EXPECT_LT(dp, 1e-6 * ps);
+  EXPECT_LT(df, 1e-6 * fs);
+  EXPECT_LT(kept, 1e-14);
+  FluidSolver::HeldResponse wrong;
+  EXPECT_THROW(a.solve_held_response(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3), wrong),
+               std::invalid_argument);
+  EXPECT_THROW(a.add_held_response(wrong, 1.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace dlm::fluid
