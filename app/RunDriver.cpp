@@ -193,6 +193,11 @@ int run_scene(const io::SceneConfig& config, const RunControl& control) {
   if (scene.has_fluid() && scene.has_particles()) {
     record.statistics["max_rigidity_residual"] = scene.max_rigidity_residual();
     record.statistics["rigidity_iterations"] = static_cast<double>(scene.rigidity_iterations());
+    if (coupler::holds_free_bodies(scene.options())) {
+      record.statistics["held_response_solves"] = static_cast<double>(scene.held_response_solves());
+      record.statistics["held_response_iterations"] =
+          static_cast<double>(scene.held_response_iterations());
+    }
   }
   if (scene.has_fluid()) {
     const auto& fs = scene.fluid().statistics();

@@ -103,12 +103,18 @@ const RigiditySolverRegistry& rigidity_solver_registry() {
 const std::vector<CouplingInfo>& rigidity_couplings() {
   static const std::vector<CouplingInfo> list = {
       {"auto",
-       "per body, a share 1 / (1 + (Ar / 200)^2) of traction by its Archimedes number Ar: "
-       "traction for creeping settling, split for inertial (coupler/Scene.hpp)"},
+       "held where every free body settles creeping (Archimedes number 0 < Ar < 200) and there "
+       "are at most 8 of them; else per body a share 1 / (1 + (Ar / 200)^2) of traction: traction "
+       "for creeping settling, split for inertial (coupler/Scene.hpp)"},
       {"traction",
        "the forces on the bodies' excess mass enter Eqs. 28-29 as a boundary traction "
        "(drag independent of dt in the viscous limit, with fluid.alpha = 1; 2 % slow between "
        "walls at k = 0.2: the uniform traction, docs/validation.md)"},
+      {"held",
+       "the fluid inside each free body is held rigid in Eq. 28 at a velocity solved so that "
+       "the hold's force is the known force on the excess mass (drag of the rigid body, "
+       "independent of dt, first order in h; 3 extra Stokes solves per free body whenever one "
+       "has moved two cells; fluid.beta = 0)"},
       {"split", "the seed's Eqs. 28-30 as written (in creeping flow speeds depend on dt)"}};
   return list;
 }

@@ -54,6 +54,23 @@ Eigen::Matrix2d rotation(double theta) {
 
 }  // namespace
 
+/// Held coupling: the responses of the Stokes sub-step to unit rigid modes of the free bodies'
+/// held nodes (FluidSolver::solve_held_response), column 3 i + j for free body i and mode j
+/// (x, y, rotation), and the Jacobian of the held nodes' net loads on them, for one held set
+/// (the node list and the inertia coefficient of Eq. 28 they were computed with).
+struct Scene::FreeHold {
+  std::vector<int> nodes;
+  double inertia = 0.0;
+  Eigen::Matrix2Xd centres;  // the bodies' positions and angles then
+  Eigen::VectorXd angles;
+  Eigen::Matrix2Xd x_n;  // X^n and theta^n of this step, where the free bodies are held
+  Eigen::VectorXd theta_n;
+  std::vector<fluid::FluidSolver::HeldResponse> responses;
+  Eigen::PartialPivLU<Eigen::MatrixXd> jacobian;
+  long response_solves = 0;
+  long response_iterations = 0;
+};
+
 Scene::Scene(const SceneOptions& o) : options_(o), time_(o.time.start), modules_(plan_scene(o)) {
   if (!o.fluid && !o.particles) throw std::invalid_argument("a scene needs a fluid or particles");
   if (o.fluid && o.particles && o.fluid->periodic != o.particles->periodic)
@@ -90,6 +107,7 @@ Scene::Scene(const SceneOptions& o) : options_(o), time_(o.time.start), modules_
     rigidity_ = make_rigidity_solver(o.rigidity);
     traction_share_ = traction_shares(o);
     traction_ = *std::max_element(traction_share_.begin(), traction_share_.end()) > 0.0;
+    if (holds_free_bodies(o)) free_hold_ = std::make_unique<FreeHold>();
     if (traction_)
       for (int k = 0; k < particles_->n_bodies(); ++k)
         boundary_mass_.push_back(
@@ -116,6 +134,14 @@ double Scene::mechanical_energy() const {
 }
 
 Scene::~Scene() = default;
+
+long Scene::held_response_solves() const {
+  return free_hold_ ? free_hold_->response_solves : 0;
+}
+
+long Scene::held_response_iterations() const {
+  return free_hold_ ? free_hold_->response_iterations : 0;
+}
 
 SceneState Scene::state() const {
   SceneState s;
@@ -182,14 +208,18 @@ Eigen::Matrix2Xd Scene::body_nodes(int k) const {
 
 template <class F>
 void Scene::for_each_node_inside(int k, F&& fn) const {
+  for_each_node_inside(k, particles_->positions().col(k), particles_->angles()[k], fn);
+}
+
+template <class F>
+void Scene::for_each_node_inside(int k, const Eigen::Vector2d& x, double theta, F&& fn) const {
   // The nodes (i, j) around the body's centre, where they are: along a periodic direction
   // the centre is wrapped into the domain and i, j may leave [0, nx] (node_id wraps them).
   const auto& mesh = fluid_->mesh();
-  const Eigen::Vector2d x = particles_->positions().col(k);
   const auto w = mesh.wrap(x.x(), x.y());
   const Eigen::Vector2d c(w[0], w[1]);
   const double r = particles_->bounding_radii()[k];
-  const Eigen::Matrix2d back = rotation(-particles_->angles()[k]);
+  const Eigen::Matrix2d back = rotation(-theta);
   const bool px = mesh.periodic(0), py = mesh.periodic(1);
   const int i0 = px ? static_cast<int>(std::floor((c.x() - r) / mesh.h()))
                     : std::max(0, static_cast<int>((c.x() - r) / mesh.h()));
@@ -224,29 +254,45 @@ void Scene::impose_initial_rigid_motion() {
   }
 }
 
-void Scene::hold_prescribed_bodies() {
+void Scene::hold_bodies() {
   // Direct forcing inside the body (the viscous sub-steps otherwise carry fluid through it
   // between two projections where nu dt / h^2 is large; docs/validation.md): its interior
   // nodes are Dirichlet nodes of Eqs. 28-29 at U + omega x r, and Eq. 30 then meets the
-  // constraint on the particle mesh as before.
+  // constraint on the particle mesh as before. A free body (held coupling) is held where u^n
+  // carries it, at X^n, in Eq. 28 only: the transport of Eq. 29 carries its rigid motion to
+  // X^{n+1} (held there too, a body moving half a cell per step in shear drifted across the
+  // streamlines: 0.0018 cm in 1 s at mid-gap of configs/neutral_disk_couette.json, against
+  // 4e-5 so).
   held_.clear();
   std::vector<int> nodes;
   std::vector<double> vx, vy;
+  std::vector<char> stokes_only;
   std::vector<char> taken(static_cast<std::size_t>(fluid_->mesh().n_nodes()), 0);
   const double t_next = time_ + options_.time.dt;
   for (int k = 0; k < particles_->n_bodies(); ++k) {
-    if (!particles_->prescribed(k)) continue;
-    const Eigen::Vector3d xi = particles_->prescribed_velocity(k, t_next);
-    for_each_node_inside(k, [&](int id, const Eigen::Vector2d& rel) {
-      if (taken[static_cast<std::size_t>(id)]++) return;  // two driven bodies overlap: the first
+    if (!particles_->prescribed(k) && !free_hold_) continue;
+    Eigen::Vector3d xi;  // prescribed: of t^{n+1}; free (held coupling): U^n, corrected later
+    const bool free = !particles_->prescribed(k);
+    if (free)
+      xi << particles_->velocities().col(k), particles_->angular_velocities()[k];
+    else
+      xi = particles_->prescribed_velocity(k, t_next);
+    auto hold = [&](int id, const Eigen::Vector2d& rel) {
+      if (taken[static_cast<std::size_t>(id)]++) return;  // two held bodies overlap: the first
       held_.push_back({k, id, rel});
       nodes.push_back(id);
       vx.push_back(xi[0] - xi[2] * rel.y());
       vy.push_back(xi[1] + xi[2] * rel.x());
-    });
+      stokes_only.push_back(free ? 1 : 0);
+    };
+    if (free)
+      for_each_node_inside(k, free_hold_->x_n.col(k), free_hold_->theta_n[k], hold);
+    else
+      for_each_node_inside(k, hold);
   }
   fluid_->set_held_velocity(std::move(nodes), Eigen::Map<Eigen::VectorXd>(vx.data(), vx.size()),
-                            Eigen::Map<Eigen::VectorXd>(vy.data(), vy.size()));
+                            Eigen::Map<Eigen::VectorXd>(vy.data(), vy.size()),
+                            std::move(stokes_only));
 }
 
 void Scene::update_solid_fraction() {
@@ -274,16 +320,20 @@ void Scene::step() {
       std::vector<Eigen::Matrix2Xd> nodes_n;  // P(t^n), for the traction coupling
       if (traction_)
         for (int k = 0; k < particles_->n_bodies(); ++k) nodes_n.push_back(body_nodes(k));
+      if (free_hold_) {  // X^n, where the held coupling holds the free bodies
+        free_hold_->x_n = particles_->positions();
+        free_hold_->theta_n = particles_->angles();
+      }
       {
         ScopedTimer t(timers_["move_particles"]);
         move_particles();  // X^n -> X^{n+1}, A_c^{n+1}
       }
-      if (traction_) {
+      if (traction_ && !free_hold_) {
         ScopedTimer t(timers_["spread_traction"]);
         spread_traction(nodes_n);  // forces on the excess mass -> nodal load of Eqs. 28-29
       }
     }
-    if (particles_ && particles_->any_prescribed()) hold_prescribed_bodies();
+    if (particles_ && (particles_->any_prescribed() || free_hold_)) hold_bodies();
     {
       ScopedTimer t(timers_["stokes_step"]);
       stokes_step();  // u^n -> u^{n+1/3}, p^{n+1/3}
@@ -388,18 +438,114 @@ void Scene::stokes_step() {
     uy_old_ = fluid_->velocity_y();
   }
   fluid_->stokes_step(time_ + options_.time.dt);
+  if (free_hold_) balance_free_holds();
+}
+
+void Scene::balance_free_holds() {
+  // The Stokes problem of Eq. 28 is linear in the held values: the step's solution for a free
+  // body held at xi^n + d (xi^n = U^n + omega^n x r, hold_bodies) is the one just computed plus
+  // sum_m d_m r_m, r_m its response to unit rigid mode m of one body's held nodes. The net force
+  // and torque the held nodes of the free bodies exert on the fluid is then L^n + J d, J the
+  // Jacobian of those loads over the modes; d solves L^n + J d = N, N the known forces on the
+  // excess mass (excess_load: buoyant weight, collision), which Eq. 30 then leaves out as in
+  // the traction coupling. At a steady creeping state the hold's load is the drag of the rigid
+  // body: the direct-forcing version of the multiplier of Eqs. 28-30 solved together
+  // (Glowinski et al. 1999, Sec. 4: the fluid inside P(t) moves rigidly), here on the nodes
+  // strictly inside (a staircase, as for the prescribed bodies). The responses depend on the
+  // held set only (the operator of Eq. 28 is fixed, Rheology.hpp): they are computed again,
+  // each from the previous one, when a body has moved two cells (below).
+  FreeHold& fh = *free_hold_;
+  const int nb = particles_->n_bodies();
+  std::vector<int> slot(static_cast<std::size_t>(nb), -1);
+  int nf = 0;
+  for (int k = 0; k < nb; ++k)
+    if (!particles_->prescribed(k)) slot[static_cast<std::size_t>(k)] = nf++;
+  const auto nm = static_cast<Eigen::Index>(3 * nf);
+  // Net load per free body of nodal held forces f (in held_ order).
+  auto loads = [&](auto&& fx, auto&& fy) {
+    Eigen::VectorXd l = Eigen::VectorXd::Zero(nm);
+    for (std::size_t m = 0; m < held_.size(); ++m) {
+      const int i = slot[static_cast<std::size_t>(held_[m].body)];
+      if (i < 0) continue;
+      const double x = fx(m), y = fy(m);
+      const Eigen::Vector2d& rel = held_[m].rel;
+      l.segment<3>(3 * i) += Eigen::Vector3d(x, y, rel.x() * y - rel.y() * x);
+    }
+    return l;
+  };
+  std::vector<int> nodes(held_.size());
+  for (std::size_t m = 0; m < held_.size(); ++m) nodes[m] = held_[m].node;
+  // Responses of an earlier held set are kept until a body has moved two cells: on
+  // configs/stokes_settling.json computing them again at every change of the set (each step),
+  // after h / 2 or after 2 h moved the speed by 2e-5 of itself; the neutral disk in Couette
+  // flow (tests/coupler, half a cell per step) turns at 0.9970, 0.9979, 1.0005 of the
+  // reference rate after 1, 2, 4 cells (its step-to-step jitter is +-3 %), in 41, 28, 20 s.
+  constexpr double refresh = 2.0;
+  double moved = 0.0;  // since the responses, in cells
+  if (fh.centres.cols() == nb)
+    for (int k = 0; k < nb; ++k)
+      if (slot[static_cast<std::size_t>(k)] >= 0)
+        moved = std::max(
+            moved, ((fh.x_n.col(k) - fh.centres.col(k)).norm() +
+                    particles_->bounding_radii()[k] * std::abs(fh.theta_n[k] - fh.angles[k])) /
+                       fluid_->mesh().h());
+  const bool fresh = fh.centres.cols() == nb && (nodes == fh.nodes || moved < refresh);
+  if (!fresh || fluid_->inertia_factor() != fh.inertia) {
+    ScopedTimer t(timers_["held_responses"]);
+    fh.responses.resize(static_cast<std::size_t>(nm));
+    Eigen::MatrixXd jac(nm, nm);
+    const auto nh = static_cast<Eigen::Index>(held_.size());
+    for (Eigen::Index c = 0; c < nm; ++c) {
+      const int i = static_cast<int>(c / 3), j = static_cast<int>(c % 3);
+      Eigen::VectorXd hx = Eigen::VectorXd::Zero(nh), hy = Eigen::VectorXd::Zero(nh);
+      for (Eigen::Index m = 0; m < nh; ++m) {
+        const HeldNode& h = held_[static_cast<std::size_t>(m)];
+        if (slot[static_cast<std::size_t>(h.body)] != i) continue;
+        hx[m] = j == 0 ? 1.0 : j == 1 ? 0.0 : -h.rel.y();  // mode j: U_x, U_y, omega
+        hy[m] = j == 0 ? 0.0 : j == 1 ? 1.0 : h.rel.x();
+      }
+      auto& r = fh.responses[static_cast<std::size_t>(c)];
+      fh.response_iterations += fluid_->solve_held_response(hx, hy, r);
+      ++fh.response_solves;
+      jac.col(c) = loads([&](std::size_t m) { return r.fx[held_[m].node]; },
+                         [&](std::size_t m) { return r.fy[held_[m].node]; });
+    }
+    fh.jacobian.compute(jac);
+    fh.nodes = std::move(nodes);
+    fh.inertia = fluid_->inertia_factor();
+    fh.centres = fh.x_n;
+    fh.angles = fh.theta_n;
+  }
+  const auto& hfx = fluid_->held_force_x();
+  const auto& hfy = fluid_->held_force_y();
+  Eigen::VectorXd target(nm);
+  for (int k = 0; k < nb; ++k)
+    if (slot[static_cast<std::size_t>(k)] >= 0)
+      target.segment<3>(3 * slot[static_cast<std::size_t>(k)]) =
+          excess_load(k,
+                      (rotation(fh.theta_n[k]) * particles_->mesh(k).nodes).colwise() +
+                          Eigen::Vector2d(fh.x_n.col(k)),
+                      fh.x_n.col(k));  // about X^n, as the held nodes' torque
+  const Eigen::VectorXd now = loads([&](std::size_t m) { return hfx[held_[m].node]; },
+                                    [&](std::size_t m) { return hfy[held_[m].node]; });
+  const Eigen::VectorXd d = fh.jacobian.solve(target - now);
+  if (!d.allFinite())
+    throw CouplingFailure("held coupling: the free bodies' hold has no finite solution at t = " +
+                          fmt(time_ + options_.time.dt) + " (a body with no fluid node inside)");
+  for (Eigen::Index c = 0; c < nm; ++c)
+    fluid_->add_held_response(fh.responses[static_cast<std::size_t>(c)], d[c]);
 }
 
 void Scene::advection_step() {
   fluid_->advection_step(time_ + options_.time.dt);
 }
 
-Eigen::VectorXd Scene::excess_traction(int k, const Eigen::Matrix2Xd& nodes) const {
+Eigen::Vector3d Scene::excess_load(int k, const Eigen::Matrix2Xd& nodes,
+                                   const Eigen::Vector2d& centre) const {
   // Net force and torque of the known forces on the excess mass, on the particle mesh (so exact
   // for its own mass and inertia): N = R^T W [(rho_s - rho_f) g + rho_s (A_c + alpha_c x r)]
-  // (Eqs. 27 and 30), spread as the uniform traction S R (R^T S R)^-1 N with the same N.
+  // (Eqs. 27 and 30), times the body's traction share.
   const auto& tri = particles_->mesh(k).triangles;
-  const Eigen::Vector2d centre = particles_->positions().col(k);
   const Eigen::Index n = nodes.cols();
   const Eigen::SparseMatrix<double> w = particle_mass_matrix(nodes, tri);
   const Eigen::MatrixXd r = rigid_modes(nodes, centre);
@@ -416,11 +562,19 @@ Eigen::VectorXd Scene::excess_traction(int k, const Eigen::Matrix2Xd& nodes) con
   }
   const Eigen::Vector3d net =
       r.topRows(n).transpose() * (w * fx) + r.bottomRows(n).transpose() * (w * fy);
+  return traction_share_[k] * net;
+}
+
+Eigen::VectorXd Scene::excess_traction(int k, const Eigen::Matrix2Xd& nodes) const {
+  // excess_load spread as the uniform traction S R (R^T S R)^-1 N.
+  const Eigen::Index n = nodes.cols();
+  const Eigen::Vector2d centre = particles_->positions().col(k);
+  const Eigen::MatrixXd r = rigid_modes(nodes, centre);
   const Eigen::SparseMatrix<double>& s = boundary_mass_[k];
   Eigen::MatrixXd sr(2 * n, 3);
   sr.topRows(n) = s * r.topRows(n);
   sr.bottomRows(n) = s * r.bottomRows(n);
-  return sr * (r.transpose() * sr).ldlt().solve(traction_share_[k] * net);
+  return sr * (r.transpose() * sr).ldlt().solve(excess_load(k, nodes, centre));
 }
 
 void Scene::spread_traction(const std::vector<Eigen::Matrix2Xd>& nodes_n) {
@@ -555,6 +709,7 @@ void Scene::rigidity_step() {
     const auto& hx = fluid_->held_force_x();
     const auto& hy = fluid_->held_force_y();
     for (const HeldNode& h : held_) {
+      if (!particles_->prescribed(h.body)) continue;  // a free body's load is its balance
       const double fx = hx[h.node], fy = hy[h.node];
       hydro_load_.col(h.body) -= Eigen::Vector3d(fx, fy, h.rel.x() * fy - h.rel.y() * fx);
     }

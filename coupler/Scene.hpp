@@ -35,11 +35,30 @@
 ///     at k = 0.2 (scripts/traction_coupling_model.py; exact as dt -> 0). In an inertial
 ///     settling the impulse on the light fluid of P(t^n) pushes fluid ahead of the body: an
 ///     O(dt) error of the opposite sign (-7 % at DKT Case A's Re ~ 10, dt = 0.01).
-///   - "auto": s = 1 / (1 + (Ar / Ar_c)^2) (0 below 1e-3) by the body's Archimedes number
-///     Ar = |rho_s - rho_f| rho_f |g| d^3 / eta^2 (d the equivalent diameter, eta the fluid's
-///     viscosity), Ar_c = 200 where the two errors are equal (measured): s -> 1 for creeping
-///     settling, -> 0 for inertial settling, a blend between whose errors partly cancel.
-/// Nothing is lagged or stored; the cost is one spread per body and step.
+///   - "auto" (unless it holds, below): s = 1 / (1 + (Ar / Ar_c)^2) (0 below 1e-3) by the
+///     body's Archimedes number Ar = |rho_s - rho_f| rho_f |g| d^3 / eta^2 (d the equivalent
+///     diameter, eta the fluid's viscosity), Ar_c = 200 where the two errors are equal (measured):
+///     s -> 1 for creeping settling, -> 0 for inertial settling, a blend between whose errors
+///     partly cancel.
+///   - "held" (s = 1 in Eq. 30): no traction; the fluid nodes strictly inside each free body
+///     at X^n, where u^n carries it, are held in Eq. 28 at a rigid velocity xi (hold_bodies; the
+///     transport of Eq. 29 then carries them to X^{n+1}), and xi is solved so that the net
+///     force and torque of the held nodes on the fluid are the known forces on the excess mass
+///     (balance_free_holds). The Stokes problem is linear in xi: the step is solved once with
+///     the body held at U^n and moved by a combination of its responses to the 3 rigid modes of
+///     each free body (FluidSolver::solve_held_response), kept until a body has moved two cells.
+///     At a steady creeping state the hold's force is the drag of the rigid body (the multiplier
+///     of Eqs. 28-30 solved together, in direct-forcing form on a staircase of nodes): it does
+///     not depend on dt and converges to the exact drag at first order in h (+1.3 % of Faxen at
+///     19 cells per radius, against the traction's -2.2 %; settling square arrays at area
+///     fraction 0.4: -10 % at h = 1/64 and -4.5 % at 1/128, against +108 %; docs/validation.md).
+///     Cost: 3 Stokes solves per free body whenever one has moved two cells, and 3 stored
+///     responses per free body (velocity, pressure and held forces).
+///   - "auto" takes "held" where every free body settles creeping (0 < Ar < Ar_c), there are
+///     at most kMaxAutoHeldBodies of them and beta = 0 (holds_free_bodies, ScenePlan.hpp); else
+///     the per-body traction shares above. A neutral body (Ar = 0) is not held by auto: nothing
+///     in the options tells a creeping shear flow from an inertial one.
+/// Nothing else is lagged or stored; the traction's cost is one spread per body and step.
 ///
 /// Bodies of prescribed motion have no known force to spread. Before step 3 the fluid nodes
 /// inside them at X^{n+1} are held at the body's rigid velocity of t^{n+1} as Dirichlet nodes
@@ -145,6 +164,10 @@ class Scene {
   double max_rigidity_residual() const { return max_rigidity_residual_; }
   double last_rigidity_residual() const { return last_rigidity_residual_; }
   long rigidity_iterations() const { return rigidity_iterations_; }
+  /// Held coupling: Stokes solves for the held responses so far and their Uzawa iterations
+  /// (0 for the other couplings).
+  long held_response_solves() const;
+  long held_response_iterations() const;
   /// Rigidity iterations of the last step (summed over clusters).
   long last_rigidity_iterations() const { return last_rigidity_iterations_; }
   /// Hydrodynamic force and torque on each body over the last step, a column (F_x, F_y, T) per
@@ -188,12 +211,21 @@ class Scene {
   /// boundary traction at the particle-mesh nodes `nodes` (world frame, component-blocked,
   /// dyn/cm).
   Eigen::VectorXd excess_traction(int k, const Eigen::Matrix2Xd& nodes) const;
+  /// The net force and torque of those forces about `centre` (the traction's N, times the
+  /// share).
+  Eigen::Vector3d excess_load(int k, const Eigen::Matrix2Xd& nodes,
+                              const Eigen::Vector2d& centre) const;
   /// Traction coupling: the tractions at X^n (nodes_n) as the fluid's nodal load.
   void spread_traction(const std::vector<Eigen::Matrix2Xd>& nodes_n);
   void impose_initial_rigid_motion();
   /// Bodies of prescribed motion: the fluid nodes inside them at X^{n+1} held at the body's
-  /// rigid velocity of t^{n+1} through the viscous sub-steps (FluidSolver::set_held_velocity).
-  void hold_prescribed_bodies();
+  /// rigid velocity of t^{n+1} through the viscous sub-steps (FluidSolver::set_held_velocity);
+  /// with the held coupling also the free bodies', at U^n + omega^n x r.
+  void hold_bodies();
+  /// Held coupling, after the Stokes sub-step: each free body's held velocity moved by a
+  /// combination of the fluid's held responses so that the net force and torque of its held
+  /// nodes are the known forces on its excess mass (Scene.cpp).
+  void balance_free_holds();
   /// Momentum of the mixture, rho_f sum_i m_i u_i + sum_k (rho_k - rho_f) A_k U_k (g cm/s per cm).
   Eigen::Vector2d mixture_momentum() const;
   /// Adds a uniform velocity to fluid and bodies (a change of frame) so that the mixture's
@@ -208,6 +240,9 @@ class Scene {
   /// body k (signed distance < 0).
   template <class F>
   void for_each_node_inside(int k, F&& fn) const;
+  /// The same for the body at centre x and angle theta.
+  template <class F>
+  void for_each_node_inside(int k, const Eigen::Vector2d& x, double theta, F&& fn) const;
 
   SceneOptions options_;
   double time_ = 0.0;
@@ -245,6 +280,10 @@ class Scene {
     Eigen::Vector2d rel;
   };
   std::vector<HeldNode> held_;
+  /// Held coupling: the fluid's responses to each free body's rigid modes and their Jacobian,
+  /// for the held set they were computed on (Scene.cpp); null for the other couplings.
+  struct FreeHold;
+  std::unique_ptr<FreeHold> free_hold_;
   std::vector<double> traction_share_;  ///< per body (traction_shares); all 0: none spread
   bool traction_ = false;               ///< some share > 0
   /// Traction coupling: each body's boundary mass matrix (rotation-invariant, built once).

@@ -31,16 +31,37 @@ double archimedes_number(const SceneOptions& o, int k) {
   return std::abs(b.density - f.density) * f.density * g * d * d * d / (f.viscosity * f.viscosity);
 }
 
+bool holds_free_bodies(const SceneOptions& o) {
+  const std::string& c = o.rigidity.coupling;
+  if (c == "held") return true;
+  if (c != "auto" || !o.fluid || !o.particles || o.fluid->beta > 0.0) return false;
+  int free = 0;
+  for (int k = 0; k < static_cast<int>(o.particles->bodies.size()); ++k) {
+    if (o.particles->bodies[k].motion == particles::Motion::prescribed) continue;
+    // Settling and creeping; a neutral body (Ar = 0) says nothing about the flow's inertia
+    // (a disk carried by an inertial shear flow is as neutral as one in Stokes shear).
+    const double ar = archimedes_number(o, k);
+    if (!(ar > 0.0) || ar >= kArchimedesForTraction) return false;
+    const double area = particles::make_shape(o.particles->bodies[k])->area();
+    if (std::sqrt(area / std::numbers::pi) < kMinHeldRadiusCells * o.fluid->h) return false;
+    ++free;
+  }
+  return free > 0 && free <= kMaxAutoHeldBodies;
+}
+
 std::vector<double> traction_shares(const SceneOptions& o) {
   const std::string& c = o.rigidity.coupling;
-  if (c != "auto" && c != "traction" && c != "split")
+  if (c != "auto" && c != "traction" && c != "split" && c != "held")
     throw std::invalid_argument("unknown rigidity coupling '" + c +
-                                "'; valid: auto, traction, split");
+                                "'; valid: auto, traction, held, split");
   std::vector<double> s;
   if (!o.fluid || !o.particles) return s;
+  const bool held = holds_free_bodies(o);  // Eq. 30 then as for the traction
   for (int k = 0; k < static_cast<int>(o.particles->bodies.size()); ++k) {
     if (o.particles->bodies[k].motion == particles::Motion::prescribed) {
       s.push_back(0.0);  // no known force: the constraint sets its motion (PrescribedMotion.hpp)
+    } else if (held) {
+      s.push_back(1.0);
     } else if (c == "auto") {
       const double r = archimedes_number(o, k) / kArchimedesForTraction;
       const double share = 1.0 / (1.0 + r * r);
@@ -55,6 +76,21 @@ std::vector<double> traction_shares(const SceneOptions& o) {
 std::string describe_coupling(const SceneOptions& o) {
   const std::vector<double> s = traction_shares(o);
   if (s.empty()) return o.rigidity.coupling + " coupling";
+  if (holds_free_bodies(o)) {
+    std::string line = o.rigidity.coupling +
+                       " coupling: held (the fluid inside each free body held rigid in Eq. 28; "
+                       "3 Stokes solves per free body whenever one has moved two cells)";
+    if (o.rigidity.coupling == "auto") {
+      double ar = 0.0;
+      for (int k = 0; k < static_cast<int>(s.size()); ++k)
+        if (o.particles->bodies[k].motion != particles::Motion::prescribed)
+          ar = std::max(ar, archimedes_number(o, k));
+      line += ": every free body settles creeping (Archimedes number <= " + fmt(ar) + " < " +
+              fmt(kArchimedesForTraction) + "), at most " + std::to_string(kMaxAutoHeldBodies) +
+              " of them";
+    }
+    return line;
+  }
   const auto [lo, hi] = std::minmax_element(s.begin(), s.end());
   std::string line = o.rigidity.coupling + " coupling, traction share " + fmt(*lo) +
                      (*hi > *lo ? " to " + fmt(*hi) : "");

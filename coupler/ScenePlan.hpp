@@ -22,6 +22,18 @@ inline constexpr double kNegligibleTractionShare = 1e-3;
 /// Each body's traction share s (above) for the scene's rigidity.coupling; empty without a
 /// fluid or bodies. Throws std::invalid_argument for an unknown coupling name.
 std::vector<double> traction_shares(const SceneOptions& options);
+/// The auto coupling holds the free bodies (the held coupling, Scene.hpp) where every free body
+/// settles creeping (0 < Ar < Ar_c; a neutral body, Ar = 0, does not tell whether the flow is
+/// creeping) and there are at most this many: the held coupling stores 3 responses per free
+/// body and solves them again whenever a body has moved two cells.
+inline constexpr int kMaxAutoHeldBodies = 8;
+/// The held coupling needs a few fluid nodes inside each free body (its 3 rigid modes must move
+/// them independently): an equivalent radius of at least this many cells. auto holds no scene
+/// with a smaller body; the reader refuses one under "held".
+inline constexpr double kMinHeldRadiusCells = 2.0;
+/// True if the scene's free bodies are held in Eq. 28 (rigidity.coupling "held", or "auto" with
+/// every free body settling creeping, at most kMaxAutoHeldBodies of them, and fluid.beta = 0).
+bool holds_free_bodies(const SceneOptions& options);
 /// One line on the coupling for `dlmfd check` and run.json: the shares and why.
 std::string describe_coupling(const SceneOptions& options);
 

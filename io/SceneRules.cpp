@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "coupler/Scene.hpp"
@@ -255,7 +256,7 @@ void check_bodies(SceneConfig& c) {
             ") settling at Archimedes number " + text + " < " +
             fmt(coupler::kArchimedesForTraction) +
             ": its speed depends on dt rather than on its drag where the flow is creeping "
-            "(docs/validation.md, viscous regime); the auto or traction coupling is consistent");
+            "(docs/validation.md, viscous regime); the auto or held coupling is consistent");
         break;
       }
     }
@@ -264,7 +265,7 @@ void check_bodies(SceneConfig& c) {
     // against Sangani & Acrivos 1982: +4.2 % at area fraction 0.1, +11 % at 0.2, +108 % at 0.4
     // at nu dt / h^2 = 410; +4.7 ... +13.6 % at 0.82). Area fraction of the bodies it carries.
     double carried = 0.0;
-    for (std::size_t k = 0; k < share.size(); ++k)
+    for (std::size_t k = 0; k < share.size() && !coupler::holds_free_bodies(c.scene); ++k)
       if (share[k] >= 0.5) carried += particles::make_shape(p.bodies[k])->area();
     const double fraction = carried / (f.lx * f.ly);
     if (fraction >= 0.1) {
@@ -275,9 +276,31 @@ void check_bodies(SceneConfig& c) {
           std::string(text) +
           " of the domain; in dense creeping suspensions the traction coupling's drag is too "
           "high (settling square arrays: +4 % at 0.1, +11 % at 0.2, 2x at 0.4; "
-          "docs/validation.md, issue 12), more so where packed locally");
+          "docs/validation.md, issue 12), more so where packed locally; the held coupling "
+          "gives the rigid bodies' drag (-3.6 % and -9.9 % at h = 1/64, halving with h), at "
+          "3 Stokes solves per free body whenever one has moved two cells");
     }
-    if (!share.empty() && *std::max_element(share.begin(), share.end()) > 0.5 && f.beta > 0.0)
+    if (c.scene.rigidity.coupling == "held")
+      for (std::size_t k = 0; k < p.bodies.size(); ++k) {
+        if (p.bodies[k].motion == particles::Motion::prescribed) continue;
+        const double radius =
+            std::sqrt(particles::make_shape(p.bodies[k])->area() / std::numbers::pi);
+        if (radius < coupler::kMinHeldRadiusCells * f.h)
+          throw ConfigError(c.file, body_path(c, k),
+                            "the held coupling needs an equivalent radius of at least " +
+                                fmt(coupler::kMinHeldRadiusCells) +
+                                " h = " + fmt(coupler::kMinHeldRadiusCells * f.h) +
+                                " cm (fluid nodes inside to hold); got " + fmt(radius) +
+                                " cm (use rigidity.coupling = auto or traction, or a finer "
+                                "fluid.h)");
+      }
+    if (c.scene.rigidity.coupling == "held" && f.beta > 0.0)
+      throw ConfigError(c.file, "/fluid/beta",
+                        "the held coupling balances the hold of the Stokes sub-step (Eq. 28) "
+                        "only: beta must be 0 and alpha 1 (got beta = " +
+                            fmt(f.beta) + "; remove both keys or set them)");
+    if (!share.empty() && *std::max_element(share.begin(), share.end()) > 0.5 && f.beta > 0.0 &&
+        c.scene.rigidity.coupling != "held")
       c.warnings.push_back("/fluid/beta = " + fmt(f.beta) +
                            " with the traction coupling: the viscous solve of Eq. 29 does not "
                            "see the pressure, so the drag still depends on dt (alpha = 1, "
@@ -339,6 +362,13 @@ std::size_t estimate_bytes(const SceneConfig& c) {
     if (c.scene.particles) {  // output copies of the fields and u^n kept for Eq. 30
       const double nodes = (f.lx / f.h + 1.0) * (f.ly / f.h + 1.0);
       bytes += 6.0 * 8.0 * nodes;
+      if (coupler::holds_free_bodies(c.scene)) {  // 3 responses per free body (Scene.hpp)
+        const auto& b = c.scene.particles->bodies;
+        const auto free = std::count_if(b.begin(), b.end(), [](const particles::ParticleSpec& s) {
+          return s.motion != particles::Motion::prescribed;
+        });
+        bytes += 3.0 * static_cast<double>(free) * 8.0 * (4.0 * nodes + 0.25 * nodes);
+      }
     }
   }
   if (c.scene.particles)

@@ -16,6 +16,7 @@ given by Happel & Brenner 1965, the formula coupler tests and docs/validation.md
 F = 4 pi eta U / (ln(1/k) - 0.9157 + 1.7244 k^2 - 1.7302 k^4 + 2.4056 k^6 - 4.5913 k^8), k = a.
 
 usage: scripts/channel_cylinder_reference.py [a ...]   (default a = 0.2 and 0.1)
+       scripts/channel_cylinder_reference.py --couette [a ...]   (couette_free_rotation; 0.2)
 """
 import sys
 
@@ -179,12 +180,53 @@ def solve(a, n_theta, length=6.0, eta=1.0, u_far=1.0):
     return fx, len(p), on_cyl.sum()
 
 
+def couette_free_rotation(a, n_theta, length=6.0):
+    """Rotation rate of a torque-free cylinder at mid-gap of plane Couette flow u = y (shear
+    rate 1, walls at y = +-1 moving at +-1; in the frame of the cylinder, which moves with the
+    mid-gap fluid by symmetry), in units of the unbounded -gamma / 2: omega = -T_0 / T_1, T_0
+    the torque on the cylinder held at rest in the shear, T_1 that on the cylinder turning at
+    omega = 1 between walls at rest (torques from the reactions of its velocity rows, x f_y -
+    y f_x: exact for the weak form, a rigid rotation is in P2)."""
+    p, tri = mesh(a, n_theta, length)
+    nv = len(p)
+    big, nodes, conn, edges, area = taylor_hood(p, tri, 1.0)
+    n2 = len(nodes)
+    rr = np.hypot(nodes[:, 0], nodes[:, 1])
+    on_cyl = rr < a * (1.0 + 1e-9) + 1e-12
+    on_cyl |= np.isclose(rr, a * np.cos(np.pi / n_theta), rtol=1e-9)
+    on_out = (np.abs(np.abs(nodes[:, 1]) - 1.0) < 1e-12) | (np.abs(np.abs(nodes[:, 0]) - length) < 1e-12)
+    fix = np.concatenate([on_cyl | on_out, on_cyl | on_out, np.zeros(nv, bool)])
+    fix[2 * n2] = True
+    free = ~fix
+    lu = spla.splu(big[free][:, free].tocsc())
+    torques = []
+    for case in (0, 1):
+        val = np.zeros(2 * n2 + nv)
+        if case == 0:  # the shear u = y on the walls and ends, the cylinder at rest
+            val[:n2][on_out] = nodes[on_out, 1]
+        else:  # the cylinder turning at omega = 1, the walls and ends at rest
+            val[:n2][on_cyl] = -nodes[on_cyl, 1]
+            val[n2:2 * n2][on_cyl] = nodes[on_cyl, 0]
+        sol = val.copy()
+        sol[free] = lu.solve(-big[free][:, fix] @ val[fix])
+        res = big @ sol
+        fx, fy = res[:n2][on_cyl], res[n2:2 * n2][on_cyl]
+        torques.append(-(nodes[on_cyl, 0] * fy - nodes[on_cyl, 1] * fx).sum())
+    return -torques[0] / torques[1] / -0.5
+
+
 def faxen(k):
     return 4.0 * np.pi / (np.log(1.0 / k) - 0.9157 + 1.7244 * k**2 - 1.7302 * k**4 +
                           2.4056 * k**6 - 4.5913 * k**8)
 
 
 def main():
+    if sys.argv[1:2] == ["--couette"]:
+        for a in [float(s) for s in sys.argv[2:]] or [0.2]:
+            for n in (96, 192):
+                print(f"a = {a}: torque-free rotation in Couette flow, N = {n}: omega / (-gamma/2)"
+                      f" = {couette_free_rotation(a, n):.6f}")
+        return
     radii = [float(s) for s in sys.argv[1:]] or [0.2, 0.1]
     for a in radii:
         print(f"a = {a} (k = d / W = {a}), Faxen F / (eta U) = {faxen(a):.6f}")

@@ -338,11 +338,14 @@ TEST(Configs, CheckListsWhatARunBuildsAndLeavesOut) {
   EXPECT_NE(viscoelastic.output.find("conformation tensor (3 per node)"), std::string::npos);
   EXPECT_NE(viscoelastic.output.find("rigidity: uzawa-cg"), std::string::npos);
   EXPECT_EQ(viscoelastic.output.find("not built"), std::string::npos) << viscoelastic.output;
-  // The coupling of the rigidity step, and why (coupler/Scene.hpp): auto takes traction for
+  // The coupling of the rigidity step, and why (coupler/Scene.hpp): auto holds the bodies of a
   // creeping settling; the seed's cases keep its split step by name.
   const Result stokes = run("check " + dir + "stokes_settling.json");
-  EXPECT_NE(stokes.output.find("rigidity: uzawa-cg, auto coupling, traction share 1 (Archimedes "
-                               "number 0.062784;"),
+  EXPECT_NE(stokes.output.find("rigidity: uzawa-cg, auto coupling: held (the fluid inside each "
+                               "free body held rigid in Eq. 28;"),
+            std::string::npos)
+      << stokes.output;
+  EXPECT_NE(stokes.output.find("every free body settles creeping (Archimedes number <= 0.062784 < 200)"),
             std::string::npos)
       << stokes.output;
   EXPECT_NE(stokes.output.find("\"alpha\": 1.0"), std::string::npos);

@@ -379,7 +379,7 @@ TEST(StudyConfigs, EveryShippedStudyIsValid) {
     }) << e.path();
     ++n;
   }
-  EXPECT_EQ(n, 8);
+  EXPECT_EQ(n, 9);
 }
 
 TEST(StudyKeys, DocsStudiesMdHoldsTheGeneratedKeyReference) {

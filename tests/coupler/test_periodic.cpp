@@ -181,8 +181,9 @@ namespace {
 /// whole box free-falls). F = (rho_s - rho_f) V |g| is the force per cell, U the disk's speed
 /// relative to the cell-averaged velocity (Hasimoto 1959). `drift`: the total momentum's rate
 /// of change over the run, relative to F (0 if the balance is that of the discrete weights).
-double square_array_drag(double h, double* drift = nullptr) {
-  const double pi = std::acos(-1.0), r = 0.1, rho_s = 1.1, eta = 10.0, g = 981.0;
+double square_array_drag(double h, double* drift = nullptr, const char* coupling = "traction",
+                         double r = 0.1) {
+  const double pi = std::acos(-1.0), rho_s = 1.1, eta = 10.0, g = 981.0;
   const double volume = pi * r * r;
   coupler::SceneOptions s = periodic_scene(1.0, 1.0, h, {true, true}, g, {0.0, 0.3, 0.01}, h);
   s.fluid->viscosity = eta;
@@ -193,6 +194,7 @@ double square_array_drag(double h, double* drift = nullptr) {
   b.shape.parameters.set("radius", r);
   b.density = rho_s;
   s.particles->bodies = {b};
+  s.rigidity.coupling = coupling;
   coupler::Scene scene(s);
   const auto momentum = [&] {
     const auto& fl = scene.fluid();
@@ -212,7 +214,8 @@ double square_array_drag(double h, double* drift = nullptr) {
 TEST(Periodic, SettlingSquareArrayOfCylindersAgainstSanganiAcrivos) {
   // Sangani & Acrivos (1982, Int. J. Multiphase Flow 8), square array: F / (mu U) = 4 pi /
   // (-ln(c) / 2 - 0.738 + c - 0.887 c^2 + 2.039 c^3) (Hasimoto's series; 15.56 at c = 0.05 in
-  // their Table 1), 12.286 at the area fraction c = pi r^2 = 0.0314 here. The fictitious
+  // their Table 1), 12.286 at the area fraction c = pi r^2 = 0.0314 here, under the traction
+  // coupling (the held one, auto's choice here, in the next test). The fictitious
   // boundary is first order in h: bounds 4 % at h = 1/64 and 2 % at 1/128, set after measuring
   // +2.57 % and +1.19 % (the extrapolation to h = 0 is within 0.1 % of the series).
   const double c = std::acos(-1.0) * 0.01;
@@ -231,6 +234,27 @@ TEST(Periodic, SettlingSquareArrayOfCylindersAgainstSanganiAcrivos) {
   // the exact pi r^2 instead of the particle mesh's area it was 0.51 % of F, the area deficit).
   std::printf("momentum drift of the box: %.2e of the weight per cell\n", drift);
   EXPECT_LT(std::abs(drift), 1e-4);
+}
+
+TEST(Periodic, DenseSquareArrayUnderTheHeldCouplingHasTheRigidBodysDrag) {
+  // Area fraction c = 0.2 (r = 0.2523): Sangani & Acrivos (1982) Table 1, F / (mu U) = 51.53.
+  // The traction coupling's uniform traction is far from a dense array's: +11.1 % at h = 1/64
+  // (docs/validation.md). The held coupling (the default here, auto: a creeping body) holds the
+  // body's fluid rigid: measured -3.56 % at h = 1/64 and -2.10 % at 1/128 (the staircase of held
+  // nodes, first order in h); bounds set after measuring, with a margin of about 1.4x.
+  const double r = std::sqrt(0.2 / std::acos(-1.0)), table = 51.53;
+  const double held = square_array_drag(1.0 / 64, nullptr, "held", r);
+  const double held_fine = square_array_drag(1.0 / 128, nullptr, "held", r);
+  const double traction = square_array_drag(1.0 / 64, nullptr, "traction", r);
+  std::printf(
+      "square array c = 0.2: F / (mu U) held %.3f (h = 1/64, %+.2f %%), %.3f (1/128, %+.2f %%); "
+      "traction %.3f (1/64, %+.2f %%); Sangani & Acrivos %.2f\n",
+      held, 100 * (held / table - 1), held_fine, 100 * (held_fine / table - 1), traction,
+      100 * (traction / table - 1), table);
+  EXPECT_LT(std::abs(held / table - 1.0), 0.05);
+  EXPECT_LT(std::abs(held_fine / table - 1.0), 0.03);
+  EXPECT_LT(std::abs(held_fine / table - 1.0), std::abs(held / table - 1.0));
+  EXPECT_GT(traction / table - 1.0, 0.08);  // the traction's known excess (docs)
 }
 
 }  // namespace

@@ -111,7 +111,11 @@ TEST(Scene, DensityMatchedDiskAtRestStaysAtRestUnderGravity) {
 TEST(Scene, NeutralDiskInCouetteRotatesAtHalfTheShearRateAndStaysAtMidGap) {
   // configs/neutral_disk_couette.json, shortened: u = 2 y between walls at y = 0 and 1, so
   // gamma = 2/s; a freely suspended disk at low Re rotates at -gamma/2 (Jeffery 1922 for a
-  // circle; walls at 5 radii slow it by a few per cent) and stays at mid-gap by symmetry.
+  // circle) slowed by the walls at 5 radii to 0.97744 of it (k = 0.2, Stokes flow: the
+  // body-fitted finite elements of scripts/channel_cylinder_reference.py --couette, N = 96 and
+  // 192 agree to 1e-5), and stays at mid-gap by symmetry. The held coupling (chosen: auto does
+  // not hold a neutral body) gives it within 1 % over the last 0.2 s (the held nodes' staircase
+  // makes omega jitter by +-3 % step to step; the traction/split step gives -1.0043, +2.8 %).
   coupler::SceneOptions s;
   s.time = {0.0, 1.0, 0.01};
   fluid::FluidOptions f;
@@ -119,6 +123,8 @@ TEST(Scene, NeutralDiskInCouetteRotatesAtHalfTheShearRateAndStaysAtMidGap) {
   f.ly = 1.0;
   f.h = 1.0 / 48;
   f.viscosity = 1.0;
+  f.alpha = 1.0;  // the reader's default for this scene (io/SceneConfig.cpp)
+  f.beta = 0.0;
   f.walls[static_cast<int>(fluid::Side::top)].u = 2.0;
   f.walls[static_cast<int>(fluid::Side::left)] = {2.0, 0.0, "linear"};
   f.walls[static_cast<int>(fluid::Side::right)] = {2.0, 0.0, "linear"};
@@ -135,10 +141,17 @@ TEST(Scene, NeutralDiskInCouetteRotatesAtHalfTheShearRateAndStaysAtMidGap) {
   p.bodies = {b};
   s.particles = p;
   s.rigidity.solver = "direct";
+  s.rigidity.coupling = "held";
   coupler::Scene scene(s);
-  run(scene, 100);
-  const double omega = scene.particles().angular_velocities()[0];
-  EXPECT_NEAR(omega / -1.0, 1.0, 0.05) << "omega = " << omega;
+  run(scene, 80);
+  double omega = 0.0;
+  for (int n = 0; n < 20; ++n) {
+    scene.step();
+    omega += scene.particles().angular_velocities()[0] / 20;
+  }
+  std::printf("neutral disk in Couette flow: omega %.5f (mean over 0.8 ... 1 s), reference %.5f\n",
+              omega, -0.97744);
+  EXPECT_NEAR(omega / -0.97744, 1.0, 0.01) << "omega = " << omega;
   EXPECT_NEAR(scene.particles().positions()(1, 0), 0.5, 2e-3);
   EXPECT_NEAR(scene.particles().velocities()(0, 0), 1.0, 0.02);  // the mid-gap fluid speed
   EXPECT_LT(scene.max_rigidity_residual(), 1e-10);
@@ -295,6 +308,24 @@ TEST(Scene, TractionCouplingGivesTheStokesDragIndependentOfDt) {
   EXPECT_GT(std::abs(coarse / exact - 1.0), 1.6 * std::abs(fine / exact - 1.0));  // ~ first order
   EXPECT_NEAR(fine_dt / fine, 1.0, 0.002);  // no dt dependence
   EXPECT_GT(split / exact, 3.0);            // the seed's split step: the buoyancy impulse per step
+}
+
+TEST(Scene, HeldCouplingGivesTheRigidBodysDragIndependentOfDt) {
+  // Held coupling (Scene.hpp): the fluid inside the body is held rigid in the Stokes sub-step
+  // at the velocity whose hold balances the buoyant weight, so the speed is that of the rigid
+  // body's drag: it converges to Faxen's at first order in h (the held nodes are a staircase
+  // inside the circle, as for the fixed disk below) and does not depend on dt.
+  const double exact = faxen_speed(0.1, 981.0, 0.1, 1.0, 10.0);
+  const double coarse = stokes_settling_speed("held", 1.0, 0.01, 48);
+  const double fine = stokes_settling_speed("held", 1.0, 0.01, 96);
+  const double fine_dt = stokes_settling_speed("held", 1.0, 0.0025, 96);
+  std::printf(
+      "Stokes settling: Faxen %.5f cm/s; held h = 1/48 %.5f (%+.2f %%), 1/96 %.5f (%+.2f %%) "
+      "(dt 0.0025: %.5f)\n",
+      exact, coarse, 100 * (coarse / exact - 1), fine, 100 * (fine / exact - 1), fine_dt);
+  EXPECT_NEAR(fine / exact, 1.0, 0.05);
+  EXPECT_GT(std::abs(coarse / exact - 1.0), 1.6 * std::abs(fine / exact - 1.0));  // ~ first order
+  EXPECT_NEAR(fine_dt / fine, 1.0, 0.002);  // no dt dependence
 }
 
 TEST(Scene, AutoCouplingSharesFollowTheArchimedesNumber) {

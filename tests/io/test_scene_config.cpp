@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "coupler/ScenePlan.hpp"
 #include "io/ConfigError.hpp"
 #include "io/SceneConfig.hpp"
 
@@ -230,17 +231,42 @@ TEST(SceneConfig, Bdf2TimeSchemeTakesTheWholeViscosityAndRefusesOtherShares) {
 TEST(SceneConfig, DenseCreepingSuspensionUnderTheTractionCouplingIsWarnedAbout) {
   // A square array of cylinders in creeping flow (one disk in a doubly periodic box, eta = 10,
   // traction share 1): the traction coupling's drag is measured too high from area fraction
-  // 0.1 on (docs/validation.md); below, no warning.
-  const auto scene = [](double radius) {
+  // 0.1 on (docs/validation.md); below, no warning. The auto coupling holds this body (the held
+  // coupling, whose drag is the rigid body's): no warning either.
+  const auto scene = [](double radius, const char* coupling) {
     return R"({"name": "a", "domain": {"lx": 1, "ly": 1, "periodic": {"x": true, "y": true}},
       "time": {"end": 0.1, "dt": 0.01}, "fluid": {"h": 0.03125, "viscosity": 10},
+      "rigidity": {"coupling": ")" +
+           std::string(coupling) + R"("},
       "particles": {"mesh_h": 0.03125, "list": [{"x": 0.5, "y": 0.5, "radius": )" +
            std::to_string(radius) + R"(, "density": 1.1}]}})";
   };
-  const auto dense = parse_scene(scene(0.26), "a.json");  // area fraction 0.21
+  const auto dense = parse_scene(scene(0.26, "traction"), "a.json");  // area fraction 0.21
   ASSERT_EQ(dense.warnings.size(), 1u);
   EXPECT_NE(dense.warnings[0].find("area fraction 0.212"), std::string::npos) << dense.warnings[0];
-  EXPECT_TRUE(parse_scene(scene(0.1), "a.json").warnings.empty());  // 0.031
+  EXPECT_NE(dense.warnings[0].find("the held coupling gives the rigid bodies' drag"),
+            std::string::npos);
+  EXPECT_TRUE(parse_scene(scene(0.1, "traction"), "a.json").warnings.empty());  // 0.031
+  EXPECT_TRUE(parse_scene(scene(0.26, "auto"), "a.json").warnings.empty());     // held
+  // A body of fewer than 2 cells' radius has too few fluid nodes inside to hold: refused under
+  // held, and auto does not hold it (h = 1/32 here, so r = 0.05 is 1.6 cells).
+  try {
+    parse_scene(scene(0.05, "held"), "a.json");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "/particles/list/0");
+    EXPECT_NE(e.rule().find("equivalent radius of at least 2 h"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(dlm::coupler::holds_free_bodies(parse_scene(scene(0.05, "auto"), "a.json").scene));
+  EXPECT_TRUE(dlm::coupler::holds_free_bodies(parse_scene(scene(0.1, "auto"), "a.json").scene));
+  // The held coupling balances the hold of Eq. 28 only: beta > 0 is refused.
+  try {
+    parse_scene(scene(0.26, "held"), "a.json", {"fluid.alpha=0.5", "fluid.beta=0.5"});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "/fluid/beta");
+    EXPECT_NE(e.rule().find("held coupling"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SceneConfig, OverrideWithoutEqualsIsRejected) {
