@@ -345,8 +345,9 @@ TEST(Configs, CheckListsWhatARunBuildsAndLeavesOut) {
                                "free body held rigid in Eq. 28;"),
             std::string::npos)
       << stokes.output;
-  EXPECT_NE(stokes.output.find("every free body settles creeping (Archimedes number <= 0.062784 < 200)"),
-            std::string::npos)
+  EXPECT_NE(
+      stokes.output.find("every free body settles creeping (Archimedes number <= 0.062784 < 200)"),
+      std::string::npos)
       << stokes.output;
   EXPECT_NE(stokes.output.find("\"alpha\": 1.0"), std::string::npos);
   EXPECT_EQ(stokes.output.find("warning"), std::string::npos) << stokes.output;

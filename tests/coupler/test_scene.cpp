@@ -289,43 +289,34 @@ double faxen_speed(double drho, double g, double a, double w, double eta) {
   return drho * g * a * a * faxen_denominator(a, w) / (4.0 * eta);  // F = drho g pi a^2
 }
 
-TEST(Scene, TractionCouplingGivesTheStokesDragIndependentOfDt) {
-  // Traction coupling (alpha = 1): the speed converges to Faxen's at first order in h (the
-  // fictitious-domain boundary) and does not depend on dt; the seed's split step is set by the
-  // buoyancy impulse per step instead. Measured at 18faab2: -6.8 % at h = 1/48 (4.8 cells per
-  // radius), -3.2 % at 1/96, dt 0.01 vs 0.0025 within 0.06 %, split 50x too fast; the bounds
-  // below were set after measuring, with a margin of about 1.5x.
+TEST(Scene, TractionAndHeldCouplingsGiveTheStokesDragIndependentOfDt) {
+  // Both converge to Faxen's speed at first order in h and do not depend on dt; the seed's
+  // split step is set by the buoyancy impulse per step instead.
+  //  - traction (alpha = 1): the fictitious-domain boundary; measured at 18faab2: -6.8 % at
+  //    h = 1/48 (4.8 cells per radius), -3.2 % at 1/96, dt 0.01 vs 0.0025 within 0.06 %, split
+  //    50x too fast; the bounds below were set after measuring, with a margin of about 1.5x;
+  //  - held (Scene.hpp: the fluid inside the body held rigid in the Stokes sub-step at the
+  //    velocity whose hold balances the buoyant weight, the rigid body's drag): the held nodes
+  //    are a staircase inside the circle, as for the fixed disk below; the same bounds, taken
+  //    before measuring +3.65 % and +2.01 % (ratio 1.8), dt 0.01 vs 0.0025 within 1e-5.
   const double exact = faxen_speed(0.1, 981.0, 0.1, 1.0, 10.0);
-  const double coarse = stokes_settling_speed("traction", 1.0, 0.01, 48);
-  const double fine = stokes_settling_speed("traction", 1.0, 0.01, 96);
-  const double fine_dt = stokes_settling_speed("traction", 1.0, 0.0025, 96);
+  for (const char* coupling : {"traction", "held"}) {
+    const double coarse = stokes_settling_speed(coupling, 1.0, 0.01, 48);
+    const double fine = stokes_settling_speed(coupling, 1.0, 0.01, 96);
+    const double fine_dt = stokes_settling_speed(coupling, 1.0, 0.0025, 96);
+    std::printf(
+        "Stokes settling: Faxen %.5f cm/s; %s h = 1/48 %.5f (%+.2f %%), 1/96 %.5f (%+.2f %%) "
+        "(dt 0.0025: %.5f)\n",
+        exact, coupling, coarse, 100 * (coarse / exact - 1), fine, 100 * (fine / exact - 1),
+        fine_dt);
+    EXPECT_NEAR(fine / exact, 1.0, 0.05) << coupling;
+    EXPECT_GT(std::abs(coarse / exact - 1.0), 1.6 * std::abs(fine / exact - 1.0))
+        << coupling;                                      // ~ first order
+    EXPECT_NEAR(fine_dt / fine, 1.0, 0.002) << coupling;  // no dt dependence
+  }
   const double split = stokes_settling_speed("split", 0.5, 0.01, 48);
-  std::printf(
-      "Stokes settling: Faxen %.5f cm/s; traction h = 1/48 %.5f, 1/96 %.5f (dt 0.0025: "
-      "%.5f); split (seed) h = 1/48 %.5f\n",
-      exact, coarse, fine, fine_dt, split);
-  EXPECT_NEAR(fine / exact, 1.0, 0.05);
-  EXPECT_GT(std::abs(coarse / exact - 1.0), 1.6 * std::abs(fine / exact - 1.0));  // ~ first order
-  EXPECT_NEAR(fine_dt / fine, 1.0, 0.002);  // no dt dependence
-  EXPECT_GT(split / exact, 3.0);            // the seed's split step: the buoyancy impulse per step
-}
-
-TEST(Scene, HeldCouplingGivesTheRigidBodysDragIndependentOfDt) {
-  // Held coupling (Scene.hpp): the fluid inside the body is held rigid in the Stokes sub-step
-  // at the velocity whose hold balances the buoyant weight, so the speed is that of the rigid
-  // body's drag: it converges to Faxen's at first order in h (the held nodes are a staircase
-  // inside the circle, as for the fixed disk below) and does not depend on dt.
-  const double exact = faxen_speed(0.1, 981.0, 0.1, 1.0, 10.0);
-  const double coarse = stokes_settling_speed("held", 1.0, 0.01, 48);
-  const double fine = stokes_settling_speed("held", 1.0, 0.01, 96);
-  const double fine_dt = stokes_settling_speed("held", 1.0, 0.0025, 96);
-  std::printf(
-      "Stokes settling: Faxen %.5f cm/s; held h = 1/48 %.5f (%+.2f %%), 1/96 %.5f (%+.2f %%) "
-      "(dt 0.0025: %.5f)\n",
-      exact, coarse, 100 * (coarse / exact - 1), fine, 100 * (fine / exact - 1), fine_dt);
-  EXPECT_NEAR(fine / exact, 1.0, 0.05);
-  EXPECT_GT(std::abs(coarse / exact - 1.0), 1.6 * std::abs(fine / exact - 1.0));  // ~ first order
-  EXPECT_NEAR(fine_dt / fine, 1.0, 0.002);  // no dt dependence
+  std::printf("Stokes settling: split (seed) h = 1/48 %.5f\n", split);
+  EXPECT_GT(split / exact, 3.0);  // the seed's split step: the buoyancy impulse per step
 }
 
 TEST(Scene, AutoCouplingSharesFollowTheArchimedesNumber) {

@@ -414,6 +414,30 @@ TEST(PeriodicBox, StokesSubStepConservesMomentum) {
   EXPECT_LT(drift_stokes, 1e-12);
 }
 
+/// The viscous-regime torus of the held tests (nu dt / h^2 = 10, alpha = 1) carrying a shear
+/// wave, and the nodes strictly inside the disk r < 0.2 at its centre.
+FluidOptions held_torus() {
+  FluidOptions o = torus(32, 1.0);
+  o.alpha = 1.0;
+  o.beta = 0.0;
+  return o;
+}
+
+void shear_wave(FluidSolver& f) {
+  f.set_initial_velocity([](double x, double y) -> std::array<double, 2> {
+    return {0.3 * std::sin(2 * pi * y), 0.2 * std::sin(2 * pi * x)};
+  });
+}
+
+std::vector<int> centre_disk_nodes(const StructuredMesh& mesh) {
+  std::vector<int> nodes;
+  for (int n = 0; n < mesh.n_nodes(); ++n) {
+    const auto xy = mesh.node_coordinates(n);
+    if (std::hypot(xy[0] - 0.5, xy[1] - 0.5) < 0.2) nodes.push_back(n);
+  }
+  return nodes;
+}
+
 TEST(PeriodicBox, HeldNodesKeepTheirValuesAndTheirForceIsTheMomentumTheyGive) {
   // The fluid nodes inside a disk (r = 0.2) held at a rigid motion (1, 0) cm/s + 2 rad/s
   // (FluidSolver::set_held_velocity: how the coupler holds a body of prescribed motion), in
@@ -421,25 +445,17 @@ TEST(PeriodicBox, HeldNodesKeepTheirValuesAndTheirForceIsTheMomentumTheyGive) {
   // walls the only force on the fluid is the held nodes', so the Stokes sub-step's momentum
   // change is their force times dt to round-off. The hole-aware preconditioner
   // (StokesSolver.hpp) keeps the Uzawa iterations near those of the box without the hole.
-  FluidOptions o = torus(32, 1.0);
-  o.alpha = 1.0;
-  o.beta = 0.0;
-  FluidSolver plain(o, 0.01);
-  FluidSolver s(o, 0.01);
-  for (FluidSolver* f : {&plain, &s})  // a shear wave
-    f->set_initial_velocity([](double x, double y) -> std::array<double, 2> {
-      return {0.3 * std::sin(2 * pi * y), 0.2 * std::sin(2 * pi * x)};
-    });
+  FluidSolver plain(held_torus(), 0.01);
+  FluidSolver s(held_torus(), 0.01);
+  shear_wave(plain);
+  shear_wave(s);
   const auto& mesh = s.mesh();
-  std::vector<int> nodes;
+  const std::vector<int> nodes = centre_disk_nodes(mesh);
   std::vector<double> vx, vy;
-  for (int n = 0; n < mesh.n_nodes(); ++n) {
+  for (int n : nodes) {
     const auto xy = mesh.node_coordinates(n);
-    const double rx = xy[0] - 0.5, ry = xy[1] - 0.5;
-    if (std::hypot(rx, ry) >= 0.2) continue;
-    nodes.push_back(n);
-    vx.push_back(1.0 - 2.0 * ry);
-    vy.push_back(2.0 * rx);
+    vx.push_back(1.0 - 2.0 * (xy[1] - 0.5));
+    vy.push_back(2.0 * (xy[0] - 0.5));
   }
   const Eigen::VectorXd hx = Eigen::Map<Eigen::VectorXd>(vx.data(), vx.size());
   const Eigen::VectorXd hy = Eigen::Map<Eigen::VectorXd>(vy.data(), vy.size());
@@ -485,27 +501,17 @@ TEST(PeriodicBox, HeldResponsesSuperposeToTheStepOfOtherHeldValues) {
   // disk of the test above held at v0, plus the response to v1 - v0, is the step held at v1,
   // in velocity, pressure and the held nodes' forces, to the solver's tolerance; and the
   // advection sub-step then keeps v1 at the held nodes.
-  FluidOptions o = torus(32, 1.0);
-  o.alpha = 1.0;
-  o.beta = 0.0;
-  FluidSolver a(o, 0.01);
-  FluidSolver b(o, 0.01);
-  for (FluidSolver* f : {&a, &b})
-    f->set_initial_velocity([](double x, double y) -> std::array<double, 2> {
-      return {0.3 * std::sin(2 * pi * y), 0.2 * std::sin(2 * pi * x)};
-    });
+  FluidSolver a(held_torus(), 0.01);
+  FluidSolver b(held_torus(), 0.01);
+  shear_wave(a);
+  shear_wave(b);
   const auto& mesh = a.mesh();
-  std::vector<int> nodes;
-  std::vector<double> v0x, v0y, v1x, v1y;
-  for (int n = 0; n < mesh.n_nodes(); ++n) {
+  const std::vector<int> nodes = centre_disk_nodes(mesh);
+  std::vector<double> v0x(nodes.size(), 0.1), v0y(nodes.size(), -0.2), v1x, v1y;
+  for (int n : nodes) {
     const auto xy = mesh.node_coordinates(n);
-    const double rx = xy[0] - 0.5, ry = xy[1] - 0.5;
-    if (std::hypot(rx, ry) >= 0.2) continue;
-    nodes.push_back(n);
-    v0x.push_back(0.1);
-    v0y.push_back(-0.2);
-    v1x.push_back(1.0 - 2.0 * ry);
-    v1y.push_back(2.0 * rx);
+    v1x.push_back(1.0 - 2.0 * (xy[1] - 0.5));
+    v1y.push_back(2.0 * (xy[0] - 0.5));
   }
   auto vec = [](std::vector<double>& v) { return Eigen::Map<Eigen::VectorXd>(v.data(), v.size()); };
   a.set_held_velocity(nodes, vec(v0x), vec(v0y));
