@@ -519,13 +519,14 @@ void Scene::balance_free_holds() {
   const auto& hfx = fluid_->held_force_x();
   const auto& hfy = fluid_->held_force_y();
   Eigen::VectorXd target(nm);
-  for (int k = 0; k < nb; ++k)
-    if (slot[static_cast<std::size_t>(k)] >= 0)
-      target.segment<3>(3 * slot[static_cast<std::size_t>(k)]) =
-          excess_load(k,
-                      (rotation(fh.theta_n[k]) * particles_->mesh(k).nodes).colwise() +
-                          Eigen::Vector2d(fh.x_n.col(k)),
-                      fh.x_n.col(k));  // about X^n, as the held nodes' torque
+  for (int k = 0; k < nb; ++k) {
+    if (slot[static_cast<std::size_t>(k)] < 0) continue;
+    const Eigen::Vector2d centre = fh.x_n.col(k);  // about X^n, as the held nodes' torque
+    const Eigen::Matrix2Xd nodes_n =
+        (rotation(fh.theta_n[k]) * particles_->mesh(k).nodes).colwise() + centre;
+    target.segment<3>(3 * slot[static_cast<std::size_t>(k)]) =
+        excess_load(k, nodes_n, centre, rigid_modes(nodes_n, centre));
+  }
   const Eigen::VectorXd now = loads([&](std::size_t m) { return hfx[held_[m].node]; },
                                     [&](std::size_t m) { return hfy[held_[m].node]; });
   const Eigen::VectorXd d = fh.jacobian.solve(target - now);
@@ -541,14 +542,13 @@ void Scene::advection_step() {
 }
 
 Eigen::Vector3d Scene::excess_load(int k, const Eigen::Matrix2Xd& nodes,
-                                   const Eigen::Vector2d& centre) const {
+                                   const Eigen::Vector2d& centre, const Eigen::MatrixXd& r) const {
   // Net force and torque of the known forces on the excess mass, on the particle mesh (so exact
   // for its own mass and inertia): N = R^T W [(rho_s - rho_f) g + rho_s (A_c + alpha_c x r)]
   // (Eqs. 27 and 30), times the body's traction share.
   const auto& tri = particles_->mesh(k).triangles;
   const Eigen::Index n = nodes.cols();
   const Eigen::SparseMatrix<double> w = particle_mass_matrix(nodes, tri);
-  const Eigen::MatrixXd r = rigid_modes(nodes, centre);
   const double rho_s = particles_->densities()[k];
   const double drho = rho_s - options_.fluid->density;
   const Eigen::Vector2d g(options_.fluid->gravity[0], options_.fluid->gravity[1]);
@@ -574,7 +574,7 @@ Eigen::VectorXd Scene::excess_traction(int k, const Eigen::Matrix2Xd& nodes) con
   Eigen::MatrixXd sr(2 * n, 3);
   sr.topRows(n) = s * r.topRows(n);
   sr.bottomRows(n) = s * r.bottomRows(n);
-  return sr * (r.transpose() * sr).ldlt().solve(excess_load(k, nodes, centre));
+  return sr * (r.transpose() * sr).ldlt().solve(excess_load(k, nodes, centre, r));
 }
 
 void Scene::spread_traction(const std::vector<Eigen::Matrix2Xd>& nodes_n) {

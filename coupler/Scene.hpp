@@ -212,9 +212,9 @@ class Scene {
   /// dyn/cm).
   Eigen::VectorXd excess_traction(int k, const Eigen::Matrix2Xd& nodes) const;
   /// The net force and torque of those forces about `centre` (the traction's N, times the
-  /// share).
-  Eigen::Vector3d excess_load(int k, const Eigen::Matrix2Xd& nodes,
-                              const Eigen::Vector2d& centre) const;
+  /// share); r: rigid_modes(nodes, centre), which the callers use too.
+  Eigen::Vector3d excess_load(int k, const Eigen::Matrix2Xd& nodes, const Eigen::Vector2d& centre,
+                              const Eigen::MatrixXd& r) const;
   /// Traction coupling: the tractions at X^n (nodes_n) as the fluid's nodal load.
   void spread_traction(const std::vector<Eigen::Matrix2Xd>& nodes_n);
   void impose_initial_rigid_motion();
